@@ -1,0 +1,13 @@
+# fcrCore: the algorithms of the paper without VTK types (after TTK's base/vtk split).
+# The VTK filters are thin layers over it; the GoogleTests exercise it directly.
+add_library(fcrCore STATIC
+  ClusterCostTerms.cxx
+  ClusterMoments.cxx
+  DualGraph.cxx
+  FaceClusterBuilder.cxx
+  FaceClusterTree.cxx
+  OrientedBox.cxx
+  TriangleMesh.cxx)
+target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
+set_target_properties(fcrCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,303 @@
+#include "FaceClusterBuilder.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <numeric>
+#include <queue>
+
+namespace fcr
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+struct Neighbour
+{
+  Index Node;
+  double SharedLength;
+};
+
+/// A candidate merge in the heap. Entries are never updated: an entry is stale once either
+/// end has been merged, and is skipped when popped.
+struct HeapEntry
+{
+  double Cost;
+  Index A;
+  Index B;
+};
+struct CheaperLast
+{
+  bool operator()(const HeapEntry& x, const HeapEntry& y) const
+  {
+    if (x.Cost != y.Cost)
+    {
+      return x.Cost > y.Cost;
+    }
+    return x.A != y.A ? x.A > y.A : x.B > y.B; // deterministic ties
+  }
+};
+
+/// Connected pieces of the dual graph: each becomes one tree.
+Index CountComponents(Index faceCount, const std::vector<DualEdge>& edges)
+{
+  std::vector<Index> parent(faceCount);
+  std::iota(parent.begin(), parent.end(), Index(0));
+  auto find = [&parent](Index x) {
+    while (parent[x] != x)
+    {
+      parent[x] = parent[parent[x]];
+      x = parent[x];
+    }
+    return x;
+  };
+  Index components = faceCount;
+  for (const DualEdge& e : edges)
+  {
+    const Index ra = find(e.FaceA);
+    const Index rb = find(e.FaceB);
+    if (ra != rb)
+    {
+      parent[std::max(ra, rb)] = std::min(ra, rb);
+      --components;
+    }
+  }
+  return components;
+}
+
+/// Leaf frame: normal as the third axis, the longest edge as the first.
+Eigen::Matrix3d TriangleAxes(const Vector3& a, const Vector3& b, const Vector3& c)
+{
+  const Vector3 normal = (b - a).cross(c - a);
+  if (!(normal.squaredNorm() > 0.0) || !normal.allFinite())
+  {
+    return Eigen::Matrix3d::Identity();
+  }
+  Vector3 edge = b - a;
+  if ((c - b).squaredNorm() > edge.squaredNorm())
+  {
+    edge = c - b;
+  }
+  if ((a - c).squaredNorm() > edge.squaredNorm())
+  {
+    edge = a - c;
+  }
+  Eigen::Matrix3d axes;
+  axes.col(2) = normal.normalized();
+  axes.col(0) = edge.normalized();
+  axes.col(1) = axes.col(2).cross(axes.col(0));
+  return axes;
+}
+} // namespace
+
+bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, FaceClusterBuildReport& report) const
+{
+  report = FaceClusterBuildReport();
+  tree = FaceClusterTree();
+  const Index k = mesh.FaceCount();
+  tree.MeshChecksum = fcr::MeshChecksum(mesh);
+  if (k == 0)
+  {
+    return true;
+  }
+
+  auto start = Clock::now();
+  const DualGraph graph = DualGraph::Build(mesh);
+  report.Graph = graph.Stats;
+  report.Roots = CountComponents(k, graph.Edges);
+  report.DualGraphSeconds = SecondsSince(start);
+  if (this->Observer && !this->Observer(0.1))
+  {
+    return false;
+  }
+
+  start = Clock::now();
+  // Moments are taken where the model fits a unit box, so costs mean the same on every model.
+  Vector3 lo = Vector3::Constant(std::numeric_limits<double>::max());
+  Vector3 hi = -lo;
+  for (const Vector3& p : mesh.Points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vector3 center = 0.5 * (lo + hi);
+  const double diagonal = (hi - lo).norm();
+  const double scale = diagonal > 0.0 ? 1.0 / diagonal : 1.0;
+
+  const Index nodeCount = 2 * k - report.Roots;
+  tree.Resize(k, nodeCount);
+  tree.MeshChecksum = fcr::MeshChecksum(mesh);
+
+  // Per live cluster, in a slot: a merged node takes its first child's slot.
+  std::vector<ClusterMoments> moments(k);
+  std::vector<std::vector<Neighbour>> adjacency(k);
+  std::vector<Index> slotOf(nodeCount, -1);
+  for (Index f = 0; f < k; ++f)
+  {
+    const Triangle& t = mesh.Triangles[f];
+    const Vector3& a = mesh.Points[t[0]];
+    const Vector3& b = mesh.Points[t[1]];
+    const Vector3& c = mesh.Points[t[2]];
+    moments[f] = ClusterMoments::FromTriangle((a - center) * scale, (b - center) * scale, (c - center) * scale);
+    slotOf[f] = f;
+    const Vector3 doubleAreaNormal = (b - a).cross(c - a);
+    tree.Area[f] = 0.5 * doubleAreaNormal.norm();
+    tree.NormalSum[f] = 0.5 * doubleAreaNormal;
+    tree.Centroid[f] = (a + b + c) / 3.0;
+    tree.Box[f] = OrientedBox::AroundTriangle(TriangleAxes(a, b, c), a, b, c);
+    report.ZeroAreaFaces += tree.Area[f] > 0.0 ? 0 : 1;
+  }
+
+  auto price = [this, &moments](Index slotX, Index slotY, double shared) {
+    const ClusterMoments merged = ClusterMoments::Merge(moments[slotX], moments[slotY], shared);
+    const PlaneFit fit = merged.FitPlane();
+    return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit });
+  };
+
+  std::vector<HeapEntry> storage;
+  storage.reserve(3 * graph.Edges.size() + 16);
+  std::priority_queue<HeapEntry, std::vector<HeapEntry>, CheaperLast> heap(CheaperLast(), std::move(storage));
+  for (const DualEdge& e : graph.Edges)
+  {
+    adjacency[e.FaceA].push_back({ e.FaceB, e.Length });
+    adjacency[e.FaceB].push_back({ e.FaceA, e.Length });
+    heap.push({ price(e.FaceA, e.FaceB, e.Length), e.FaceA, e.FaceB });
+  }
+
+  const Index totalMerges = nodeCount - k;
+  Index next = k;
+  std::vector<Neighbour> merged;
+  while (!heap.empty())
+  {
+    const HeapEntry top = heap.top();
+    heap.pop();
+    if (tree.Parent[top.A] != -1 || tree.Parent[top.B] != -1)
+    {
+      continue; // stale
+    }
+    const Index a = top.A;
+    const Index b = top.B;
+    const Index node = next++;
+    const Index sa = slotOf[a];
+    const Index sb = slotOf[b];
+
+    // The merged cluster's neighbours: both lists without a and b, parallel edges fused.
+    double shared = 0.0;
+    merged.clear();
+    for (const Index s : { sa, sb })
+    {
+      for (const Neighbour& n : adjacency[s])
+      {
+        if (n.Node == a || n.Node == b)
+        {
+          shared += s == sa ? n.SharedLength : 0.0;
+        }
+        else
+        {
+          merged.push_back(n);
+        }
+      }
+    }
+    std::sort(merged.begin(), merged.end(), [](const Neighbour& x, const Neighbour& y) { return x.Node < y.Node; });
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < merged.size(); ++i)
+    {
+      if (out > 0 && merged[out - 1].Node == merged[i].Node)
+      {
+        merged[out - 1].SharedLength += merged[i].SharedLength;
+      }
+      else
+      {
+        merged[out++] = merged[i];
+      }
+    }
+    merged.resize(out);
+
+    const ClusterMoments combined = ClusterMoments::Merge(moments[sa], moments[sb], shared);
+    const PlaneFit fit = combined.FitPlane();
+    tree.Parent[a] = node;
+    tree.Parent[b] = node;
+    tree.FirstChild[node] = a;
+    tree.SecondChild[node] = b;
+    tree.MergeCost[node] = top.Cost;
+    tree.Area[node] = tree.Area[a] + tree.Area[b];
+    tree.NormalSum[node] = tree.NormalSum[a] + tree.NormalSum[b];
+    tree.Centroid[node] = tree.Area[node] > 0.0
+      ? Vector3((tree.Area[a] * tree.Centroid[a] + tree.Area[b] * tree.Centroid[b]) / tree.Area[node])
+      : Vector3(0.5 * (tree.Centroid[a] + tree.Centroid[b]));
+    tree.Box[node] = OrientedBox::AroundBoxes(fit.Axes, tree.Box[a], tree.Box[b]);
+
+    moments[sa] = combined;
+    slotOf[node] = sa;
+    slotOf[a] = slotOf[b] = -1;
+    std::vector<Neighbour>().swap(adjacency[sb]);
+    adjacency[sa] = merged;
+    for (const Neighbour& n : merged)
+    {
+      std::vector<Neighbour>& theirs = adjacency[slotOf[n.Node]];
+      theirs.erase(std::remove_if(theirs.begin(), theirs.end(),
+                     [a, b](const Neighbour& x) { return x.Node == a || x.Node == b; }),
+        theirs.end());
+      theirs.push_back({ node, n.SharedLength });
+      heap.push({ price(sa, slotOf[n.Node], n.SharedLength), node, n.Node });
+    }
+
+    const Index done = node - k + 1;
+    if (this->Observer && (done & 16383) == 0 && !this->Observer(0.1 + 0.85 * double(done) / double(totalMerges)))
+    {
+      tree = FaceClusterTree();
+      return false;
+    }
+  }
+  report.Merges = next - k;
+  report.ContractionSeconds = SecondsSince(start);
+
+  // Lay the faces out depth first so every node owns one contiguous range.
+  start = Clock::now();
+  for (Index node = 0; node < nodeCount; ++node)
+  {
+    if (tree.Parent[node] == -1)
+    {
+      tree.Roots.push_back(node);
+    }
+  }
+  Index position = 0;
+  std::vector<Index> stack;
+  for (const Index root : tree.Roots)
+  {
+    stack.push_back(root);
+    while (!stack.empty())
+    {
+      const Index node = stack.back();
+      stack.pop_back();
+      if (tree.IsLeaf(node))
+      {
+        tree.FaceOrder[position] = node;
+        tree.FaceBegin[node] = position;
+        tree.FaceEnd[node] = ++position;
+      }
+      else
+      {
+        stack.push_back(tree.SecondChild[node]);
+        stack.push_back(tree.FirstChild[node]);
+      }
+    }
+  }
+  for (Index node = k; node < nodeCount; ++node)
+  {
+    tree.FaceBegin[node] = tree.FaceBegin[tree.FirstChild[node]];
+    tree.FaceEnd[node] = tree.FaceEnd[tree.SecondChild[node]];
+  }
+  report.LayoutSeconds = SecondsSince(start);
+  if (this->Observer)
+  {
+    this->Observer(1.0);
+  }
+  return true;
+}
+
+} // namespace fcr

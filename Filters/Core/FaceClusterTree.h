@@ -1,0 +1,66 @@
+#pragma once
+/// @file FaceClusterTree.h
+/// @brief The face cluster hierarchy: a binary forest over a mesh's faces, one tree per
+/// connected piece. Node ids 0..k-1 are the faces themselves (leaf i is face i); nodes k.. are
+/// merges, numbered in the order the greedy contraction made them, so the first m merges give
+/// the cut with k - m clusters.
+
+#include "OrientedBox.h"
+#include "TriangleMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace fcr
+{
+
+class FaceClusterTree
+{
+public:
+  /// Version of the layout (and of the field-data encoding built on it).
+  static constexpr int Version = 1;
+
+  Index FaceCount = 0;
+  std::uint64_t MeshChecksum = 0;
+
+  // Topology, one entry per node. -1 where there is none.
+  std::vector<Index> Parent;
+  std::vector<Index> FirstChild;
+  std::vector<Index> SecondChild;
+  /// The node's faces are FaceOrder[FaceBegin[n] .. FaceEnd[n]).
+  std::vector<Index> FaceBegin;
+  std::vector<Index> FaceEnd;
+
+  // Geometry, one entry per node, in the mesh's own coordinates.
+  std::vector<double> Area;
+  std::vector<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
+  std::vector<Vector3> Centroid;  ///< area-weighted
+  std::vector<OrientedBox> Box;   ///< contains the node's faces; Axes.col(2) is the fitted normal
+  std::vector<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
+
+  /// Faces permuted so that every node owns one contiguous range.
+  std::vector<Index> FaceOrder;
+  /// Nodes without parent, ascending.
+  std::vector<Index> Roots;
+
+  Index NodeCount() const { return static_cast<Index>(this->Parent.size()); }
+  bool IsLeaf(Index node) const { return node < this->FaceCount; }
+  Vector3 Normal(Index node) const { return this->Box[node].Axes.col(2); }
+
+  /// The nodes of the cut holding `clusterCount` clusters (never fewer than the roots).
+  std::vector<Index> Cut(Index clusterCount) const;
+
+  /// For every face, the index (0..cut size - 1) of the cut cluster holding it. Indices are
+  /// shuffled deterministically so that neighbouring clusters get distant values under any
+  /// colour map.
+  std::vector<Index> ClusterIdsAtCut(Index clusterCount) const;
+
+  /// Resizes all per-node arrays.
+  void Resize(Index faceCount, Index nodeCount);
+
+  /// Checks the structure (sizes, ranges, parent/child agreement, permutation). Returns an
+  /// empty string when consistent, else what is wrong.
+  std::string Validate() const;
+};
+
+} // namespace fcr

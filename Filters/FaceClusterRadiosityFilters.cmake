@@ -1,0 +1,15 @@
+# Included from the build tree's module/CMakeLists.txt (see the top-level CMakeLists.txt).
+set(fcr_filters_dir "${CMAKE_SOURCE_DIR}/Filters")
+vtk_module_add_module(FaceClusterRadiosity::Filters
+  SOURCES
+    "${fcr_filters_dir}/vtkFaceClusterHierarchy.cxx"
+    "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.cxx"
+    "${fcr_filters_dir}/vtkPolyDataTriangles.cxx"
+  HEADERS
+    "${fcr_filters_dir}/vtkFaceClusterHierarchy.h"
+  PRIVATE_HEADERS
+    "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"
+    "${fcr_filters_dir}/vtkPolyDataTriangles.h")
+vtk_module_include(FaceClusterRadiosity::Filters
+  PUBLIC "$<BUILD_INTERFACE:${fcr_filters_dir}>")
+vtk_module_link(FaceClusterRadiosity::Filters PRIVATE fcrCore)

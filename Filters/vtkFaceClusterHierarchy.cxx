@@ -1,0 +1,174 @@
+#include "vtkFaceClusterHierarchy.h"
+
+#include "vtkFaceClusterHierarchyArrays.h"
+#include "vtkPolyDataTriangles.h"
+
+#include "FaceClusterBuilder.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkCellData.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <array>
+#include <unordered_set>
+
+vtkStandardNewMacro(vtkFaceClusterHierarchy);
+
+namespace
+{
+/// Faces with the same three vertices as an earlier face, in any order.
+vtkIdType CountDuplicateFaces(const fcr::TriangleMesh& mesh)
+{
+  struct Hash
+  {
+    std::size_t operator()(const fcr::Triangle& t) const
+    {
+      return std::hash<fcr::Index>()(t[0] * 73856093 ^ t[1] * 19349663 ^ t[2] * 83492791);
+    }
+  };
+  std::unordered_set<fcr::Triangle, Hash> seen;
+  seen.reserve(mesh.Triangles.size());
+  vtkIdType duplicates = 0;
+  for (fcr::Triangle t : mesh.Triangles)
+  {
+    std::sort(t.begin(), t.end());
+    duplicates += seen.insert(t).second ? 0 : 1;
+  }
+  return duplicates;
+}
+
+bool OnlyTriangles(vtkPolyData* input)
+{
+  if (input->GetNumberOfVerts() + input->GetNumberOfLines() + input->GetNumberOfStrips() > 0)
+  {
+    return false;
+  }
+  vtkCellArray* polys = input->GetPolys();
+  return !polys || polys->IsHomogeneous() == 3 || polys->GetNumberOfCells() == 0;
+}
+} // namespace
+
+vtkFaceClusterHierarchy::vtkFaceClusterHierarchy() = default;
+
+int vtkFaceClusterHierarchy::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  if (!input || !output)
+  {
+    vtkErrorMacro("Input or output is not vtkPolyData.");
+    return 0;
+  }
+  if (input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
+  {
+    vtkWarningMacro("The input has no cells; there is nothing to cluster.");
+    output->ShallowCopy(input);
+    return 1;
+  }
+
+  // Triangulate polygons and strips; drop vertex and line cells (with a count).
+  if (OnlyTriangles(input))
+  {
+    output->ShallowCopy(input);
+  }
+  else
+  {
+    const vtkIdType dropped = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(input);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    output->ShallowCopy(triangulate->GetOutput());
+    if (dropped > 0)
+    {
+      vtkWarningMacro("Dropped " << input->GetNumberOfVerts() << " vertex and " << input->GetNumberOfLines()
+                                 << " line cells: only surfaces take part in radiosity.");
+    }
+  }
+  // Any hierarchy riding on the input belongs to another build.
+  vtkFaceClusterHierarchyArrays::Remove(output->GetFieldData());
+  output->GetCellData()->RemoveArray(FaceClusterIdArrayName());
+  if (output->GetNumberOfPolys() == 0)
+  {
+    vtkWarningMacro("The input has no polygons; there is nothing to cluster.");
+    return 1;
+  }
+
+  fcr::TriangleMesh mesh;
+  std::string problem;
+  if (!vtkPolyDataTriangles::ToTriangleMesh(output, mesh, problem))
+  {
+    vtkErrorMacro("Cannot build a face cluster hierarchy: " << problem << ".");
+    output->ShallowCopy(input);
+    return 0;
+  }
+
+  const vtkIdType duplicates = CountDuplicateFaces(mesh);
+  fcr::FaceClusterCost cost(this->PlanarityWeight, this->OrientationWeight, this->ShapeWeight);
+  fcr::FaceClusterBuilder builder(cost);
+  builder.SetProgressObserver([this](double fraction) {
+    this->UpdateProgress(fraction);
+    return !this->CheckAbort();
+  });
+  fcr::FaceClusterTree tree;
+  fcr::FaceClusterBuildReport report;
+  if (!builder.Build(mesh, tree, report))
+  {
+    vtkWarningMacro("Face clustering was aborted; the output has no hierarchy.");
+    return 1;
+  }
+
+  if (report.ZeroAreaFaces > 0)
+  {
+    vtkWarningMacro(<< report.ZeroAreaFaces << " of " << mesh.FaceCount()
+                    << " faces have zero area; they are kept in the hierarchy with no weight.");
+  }
+  if (duplicates > 0)
+  {
+    vtkWarningMacro(<< duplicates << " faces repeat the vertices of another face.");
+  }
+  const auto& graph = report.Graph;
+  if (graph.RefusedFaces > 0 || graph.IgnoredNonManifoldIncidences > 0)
+  {
+    vtkWarningMacro(<< graph.RefusedFaces << " faces do not fit a consistently oriented manifold (flipped against a "
+                    << "neighbour, duplicated, or on a non-manifold edge or vertex); " << graph.ReattachedFaces
+                    << " of them were joined to neighbours across free edges, and "
+                    << graph.IgnoredNonManifoldIncidences << " non-manifold edge incidences were ignored.");
+  }
+
+  vtkFaceClusterHierarchyArrays::Encode(tree, output->GetFieldData());
+  if (this->GenerateClusterIds)
+  {
+    const std::vector<fcr::Index> ids = tree.ClusterIdsAtCut(this->ClusterCount);
+    vtkNew<vtkIdTypeArray> clusterIds;
+    clusterIds->SetName(FaceClusterIdArrayName());
+    clusterIds->SetNumberOfTuples(mesh.FaceCount());
+    std::copy(ids.begin(), ids.end(), clusterIds->GetPointer(0));
+    output->GetCellData()->AddArray(clusterIds);
+  }
+  vtkDebugMacro("Built " << tree.NodeCount() << " nodes in " << tree.Roots.size() << " trees: dual graph "
+                         << report.DualGraphSeconds << " s, contraction " << report.ContractionSeconds << " s.");
+  return 1;
+}
+
+void vtkFaceClusterHierarchy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PlanarityWeight: " << this->PlanarityWeight << "\n";
+  os << indent << "OrientationWeight: " << this->OrientationWeight << "\n";
+  os << indent << "ShapeWeight: " << this->ShapeWeight << "\n";
+  os << indent << "ClusterCount: " << this->ClusterCount << "\n";
+  os << indent << "GenerateClusterIds: " << (this->GenerateClusterIds ? "On" : "Off") << "\n";
+}

@@ -1,0 +1,44 @@
+/**
+ * @file vtkFaceClusterHierarchyArrays.h
+ * @brief The face cluster hierarchy as field-data arrays (version 1), and back.
+ *
+ * The layout is documented in Documentation/hierarchy-arrays.md. Every array name starts with
+ * "FaceClusterHierarchy"; decoding checks the version, every size and the tree's structure,
+ * and names what is wrong when it refuses.
+ */
+#ifndef vtkFaceClusterHierarchyArrays_h
+#define vtkFaceClusterHierarchyArrays_h
+
+#include "FaceClusterTree.h"
+
+#include <string>
+
+class vtkFieldData;
+
+namespace vtkFaceClusterHierarchyArrays
+{
+constexpr const char* VersionName = "FaceClusterHierarchyVersion";
+constexpr const char* MeshName = "FaceClusterHierarchyMesh"; // face count, mesh checksum
+constexpr const char* TopologyName = "FaceClusterHierarchyTopology";
+constexpr const char* FaceOrderName = "FaceClusterHierarchyFaceOrder";
+constexpr const char* AreaName = "FaceClusterHierarchyArea";
+constexpr const char* NormalSumName = "FaceClusterHierarchyNormalSum";
+constexpr const char* CentroidName = "FaceClusterHierarchyCentroid";
+constexpr const char* BoxName = "FaceClusterHierarchyBox";
+constexpr const char* MergeCostName = "FaceClusterHierarchyMergeCost";
+
+/// Replaces any hierarchy arrays in `fieldData` with those of `tree`.
+void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fieldData);
+
+/// True when `fieldData` holds the version array (a hierarchy, intact or not).
+bool HasHierarchy(vtkFieldData* fieldData);
+
+/// Removes every hierarchy array.
+void Remove(vtkFieldData* fieldData);
+
+/// Restores the tree. Returns false and says why when an array is missing, of the wrong
+/// version or size, or the structure is inconsistent.
+bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& problem);
+}
+
+#endif

@@ -1,0 +1,1 @@
+include("/work/main/Filters/FaceClusterRadiosityFilters.cmake")
