@@ -58,7 +58,15 @@ bool OnlyTriangles(vtkPolyData* input)
 }
 } // namespace
 
-vtkFaceClusterHierarchy::vtkFaceClusterHierarchy() = default;
+vtkFaceClusterHierarchy::vtkFaceClusterHierarchy()
+{
+  const fcr::FaceClusterWeights defaults;
+  this->PlanarityWeight = defaults.Planarity;
+  this->OrientationWeight = defaults.Orientation;
+  this->ShapeWeight = defaults.Shape;
+  this->BalanceWeight = defaults.Balance;
+  this->SizeWeight = defaults.Size;
+}
 
 int vtkFaceClusterHierarchy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -97,12 +105,11 @@ int vtkFaceClusterHierarchy::RequestData(
                                  << " line cells: only surfaces take part in radiosity.");
     }
   }
-  // Any hierarchy riding on the input belongs to another build.
-  vtkFaceClusterHierarchyArrays::Remove(output->GetFieldData());
   output->GetCellData()->RemoveArray(FaceClusterIdArrayName());
   if (output->GetNumberOfPolys() == 0)
   {
     vtkWarningMacro("The input has no polygons; there is nothing to cluster.");
+    vtkFaceClusterHierarchyArrays::Remove(output->GetFieldData());
     return 1;
   }
 
@@ -115,14 +122,30 @@ int vtkFaceClusterHierarchy::RequestData(
     return 0;
   }
 
+  fcr::FaceClusterTree tree;
+  if (this->ReuseInputHierarchy && vtkFaceClusterHierarchyArrays::HasHierarchy(output->GetFieldData()))
+  {
+    if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(output->GetFieldData(), mesh, tree, problem))
+    {
+      vtkErrorMacro("The input's face cluster hierarchy cannot be reused: " << problem << ".");
+      output->ShallowCopy(input);
+      return 0;
+    }
+    this->AddClusterIds(tree, output);
+    return 1;
+  }
+  // Any hierarchy riding on the input belongs to another build.
+  vtkFaceClusterHierarchyArrays::Remove(output->GetFieldData());
+
   const vtkIdType duplicates = CountDuplicateFaces(mesh);
-  fcr::FaceClusterCost cost(this->PlanarityWeight, this->OrientationWeight, this->ShapeWeight);
+  const fcr::FaceClusterCost cost(
+    fcr::FaceClusterWeights{ this->PlanarityWeight, this->OrientationWeight, this->ShapeWeight, this->BalanceWeight,
+      this->SizeWeight });
   fcr::FaceClusterBuilder builder(cost);
   builder.SetProgressObserver([this](double fraction) {
     this->UpdateProgress(fraction);
     return !this->CheckAbort();
   });
-  fcr::FaceClusterTree tree;
   fcr::FaceClusterBuildReport report;
   if (!builder.Build(mesh, tree, report))
   {
@@ -149,18 +172,24 @@ int vtkFaceClusterHierarchy::RequestData(
   }
 
   vtkFaceClusterHierarchyArrays::Encode(tree, output->GetFieldData());
-  if (this->GenerateClusterIds)
-  {
-    const std::vector<fcr::Index> ids = tree.ClusterIdsAtCut(this->ClusterCount);
-    vtkNew<vtkIdTypeArray> clusterIds;
-    clusterIds->SetName(FaceClusterIdArrayName());
-    clusterIds->SetNumberOfTuples(mesh.FaceCount());
-    std::copy(ids.begin(), ids.end(), clusterIds->GetPointer(0));
-    output->GetCellData()->AddArray(clusterIds);
-  }
+  this->AddClusterIds(tree, output);
   vtkDebugMacro("Built " << tree.NodeCount() << " nodes in " << tree.Roots.size() << " trees: dual graph "
                          << report.DualGraphSeconds << " s, contraction " << report.ContractionSeconds << " s.");
   return 1;
+}
+
+void vtkFaceClusterHierarchy::AddClusterIds(const fcr::FaceClusterTree& tree, vtkPolyData* output)
+{
+  if (!this->GenerateClusterIds)
+  {
+    return;
+  }
+  const std::vector<fcr::Index> ids = tree.ClusterIdsAtCut(this->ClusterCount);
+  vtkNew<vtkIdTypeArray> clusterIds;
+  clusterIds->SetName(FaceClusterIdArrayName());
+  clusterIds->SetNumberOfTuples(static_cast<vtkIdType>(ids.size()));
+  std::copy(ids.begin(), ids.end(), clusterIds->GetPointer(0));
+  output->GetCellData()->AddArray(clusterIds);
 }
 
 void vtkFaceClusterHierarchy::PrintSelf(ostream& os, vtkIndent indent)
@@ -169,6 +198,9 @@ void vtkFaceClusterHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PlanarityWeight: " << this->PlanarityWeight << "\n";
   os << indent << "OrientationWeight: " << this->OrientationWeight << "\n";
   os << indent << "ShapeWeight: " << this->ShapeWeight << "\n";
+  os << indent << "BalanceWeight: " << this->BalanceWeight << "\n";
+  os << indent << "SizeWeight: " << this->SizeWeight << "\n";
   os << indent << "ClusterCount: " << this->ClusterCount << "\n";
   os << indent << "GenerateClusterIds: " << (this->GenerateClusterIds ? "On" : "Off") << "\n";
+  os << indent << "ReuseInputHierarchy: " << (this->ReuseInputHierarchy ? "On" : "Off") << "\n";
 }

@@ -14,8 +14,16 @@
  * - orientation: area-weighted mean of (1 - n . n_k)^2 of the face normals n_k against the
  *   plane's normal n (OrientationWeight);
  * - shape: 1 - max(gamma_a, gamma_b) / gamma_merged with the irregularity
- *   gamma = perimeter^2 / (4 pi area), which favours compact clusters (ShapeWeight).
- * All three are computed from moments summed over the faces, so a merge costs O(1) and the
+ *   gamma = perimeter^2 / (4 pi area), which favours compact clusters, with its bonus for
+ *   rounder merges bounded at -1 (ShapeWeight);
+ * - balance: 1 - min(area_a, area_b) / max(area_a, area_b), against lopsided merges
+ *   (BalanceWeight);
+ * - size: merged area over the mesh's area, so small clusters join small neighbours first
+ *   (SizeWeight).
+ * Balance and size are ours: without them one cluster on a flat region absorbs its neighbours
+ * one by one, the tree becomes a chain and the build grows as k^1.5. The orientation term
+ * counts the worse of the two parts, so a small piece folded across a crease is never cheap to
+ * absorb. All terms come from moments summed over the faces, so a merge costs O(1) and the
  * whole build O(k log k) for k faces.
  *
  * The output is the input mesh (polygons and strips triangulated, every point and cell array
@@ -50,12 +58,17 @@
 #include "FaceClusterRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+namespace fcr
+{
+class FaceClusterTree;
+}
+
 class FACECLUSTERRADIOSITYFILTERS_EXPORT vtkFaceClusterHierarchy : public vtkPolyDataAlgorithm
 {
 public:
   /**
-   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.05, ClusterCount 100
-   * and GenerateClusterIds on.
+   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.03, BalanceWeight 0.03,
+   * SizeWeight 1, ClusterCount 100, GenerateClusterIds on and ReuseInputHierarchy off.
    */
   static vtkFaceClusterHierarchy* New();
   vtkTypeMacro(vtkFaceClusterHierarchy, vtkPolyDataAlgorithm);
@@ -82,10 +95,29 @@ public:
   ///@{
   /**
    * Weight of the shape term (growth of irregularity perimeter^2 / (4 pi area)) in the merge
-   * cost. It makes clusters compact where planarity does not decide. Default 0.05.
+   * cost. It makes clusters compact where planarity does not decide. Above about 0.086 x
+   * OrientationWeight (less BalanceWeight) it can outbid right-angle creases. Default 0.03.
    */
   vtkSetClampMacro(ShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShapeWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the balance term 1 - min(area) / max(area) of the two clusters in the merge cost.
+   * Default 0.03.
+   */
+  vtkSetClampMacro(BalanceWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(BalanceWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the size term (merged area over the mesh's area) in the merge cost. It keeps the
+   * tree shallow. Default 1.
+   */
+  vtkSetClampMacro(SizeWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(SizeWeight, double);
   ///@}
 
   ///@{
@@ -95,6 +127,19 @@ public:
    */
   vtkSetClampMacro(ClusterCount, vtkIdType, 1, VTK_ID_MAX);
   vtkGetMacro(ClusterCount, vtkIdType);
+  ///@}
+
+  ///@{
+  /**
+   * When on and the input already carries a face cluster hierarchy (for example a .vtp written
+   * from this filter's output), check that it belongs to the input mesh and reuse it instead of
+   * building a new one: only FaceClusterId is recomputed. A hierarchy that does not match the
+   * mesh (face count or checksum of points and triangles) is refused with an error. When off,
+   * any hierarchy on the input is replaced. Default off.
+   */
+  vtkSetMacro(ReuseInputHierarchy, bool);
+  vtkGetMacro(ReuseInputHierarchy, bool);
+  vtkBooleanMacro(ReuseInputHierarchy, bool);
   ///@}
 
   ///@{
@@ -116,12 +161,17 @@ protected:
   ~vtkFaceClusterHierarchy() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  void AddClusterIds(const fcr::FaceClusterTree& tree, vtkPolyData* output);
 
-  double PlanarityWeight = 1.0;
-  double OrientationWeight = 1.0;
-  double ShapeWeight = 0.05;
+  // Defaults are fcr::FaceClusterWeights', set in the constructor.
+  double PlanarityWeight;
+  double OrientationWeight;
+  double ShapeWeight;
+  double BalanceWeight;
+  double SizeWeight;
   vtkIdType ClusterCount = 100;
   bool GenerateClusterIds = true;
+  bool ReuseInputHierarchy = false;
 
 private:
   vtkFaceClusterHierarchy(const vtkFaceClusterHierarchy&) = delete;

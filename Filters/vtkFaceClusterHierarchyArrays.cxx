@@ -211,4 +211,30 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
   }
   return true;
 }
+bool DecodeForMesh(
+  vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
+{
+  if (!Decode(fd, tree, problemText))
+  {
+    return false;
+  }
+  std::ostringstream problem;
+  if (tree.FaceCount != mesh.FaceCount())
+  {
+    problem << "the hierarchy was built for " << tree.FaceCount << " faces but the mesh has " << mesh.FaceCount()
+            << " triangles";
+  }
+  else if (tree.MeshChecksum != fcr::MeshChecksum(mesh))
+  {
+    problem << "the mesh's points or triangles changed since the hierarchy was built (checksum "
+            << fcr::MeshChecksum(mesh) << ", hierarchy built for " << tree.MeshChecksum << ")";
+  }
+  if (!problem.str().empty())
+  {
+    problemText = problem.str() + "; rebuild it with vtkFaceClusterHierarchy";
+    tree = fcr::FaceClusterTree();
+    return false;
+  }
+  return true;
+}
 } // namespace vtkFaceClusterHierarchyArrays

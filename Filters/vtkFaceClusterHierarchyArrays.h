@@ -39,6 +39,11 @@ void Remove(vtkFieldData* fieldData);
 /// Restores the tree. Returns false and says why when an array is missing, of the wrong
 /// version or size, or the structure is inconsistent.
 bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& problem);
+
+/// Decode, then check that the hierarchy was built for `mesh` (face count and checksum of
+/// points and triangles): a hierarchy that rode along while the mesh was edited is refused.
+bool DecodeForMesh(vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree,
+  std::string& problem);
 }
 
 #endif

@@ -33,6 +33,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Add the cell array FaceClusterId.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ReuseInputHierarchy" command="SetReuseInputHierarchy" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          When the input already carries a face cluster hierarchy (a .vtp saved from this filter), check
+          that it belongs to the mesh and reuse it instead of building a new one; only FaceClusterId is
+          recomputed. A hierarchy that does not match the mesh is refused with an error.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="PlanarityWeight" command="SetPlanarityWeight" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
@@ -47,21 +55,39 @@
           the fitted plane. It keeps clusters from folding over creases.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="ShapeWeight" command="SetShapeWeight" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+      <DoubleVectorProperty name="ShapeWeight" command="SetShapeWeight" number_of_elements="1" default_values="0.03" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Weight of the shape term: growth of the irregularity perimeter^2/(4 pi area). It keeps clusters
-          compact where planarity does not decide.
+          Weight of the shape term: growth of the irregularity perimeter^2/(4 pi area), with a bounded bonus
+          for rounder merges. It keeps clusters compact where planarity does not decide. Above about 0.086
+          times OrientationWeight (less BalanceWeight) it can outbid right-angle creases.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BalanceWeight" command="SetBalanceWeight" number_of_elements="1" default_values="0.03" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Weight of the balance term 1 - min(area)/max(area) of the two merged clusters: against lopsided
+          merges that make the tree a chain.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SizeWeight" command="SetSizeWeight" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Weight of the size term, the merged area over the mesh's area: small clusters join small
+          neighbours first, which keeps the tree shallow.
         </Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Merge Cost">
         <Property name="PlanarityWeight"/>
         <Property name="OrientationWeight"/>
         <Property name="ShapeWeight"/>
+        <Property name="BalanceWeight"/>
+        <Property name="SizeWeight"/>
       </PropertyGroup>
       <PropertyGroup label="Viewing">
         <Property name="ClusterCount"/>
         <Property name="GenerateClusterIds"/>
+        <Property name="ReuseInputHierarchy"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Radiosity"/>

@@ -3,11 +3,13 @@
 namespace fcr
 {
 
-FaceClusterCost::FaceClusterCost(double planarityWeight, double orientationWeight, double shapeWeight)
+FaceClusterCost::FaceClusterCost(const FaceClusterWeights& weights)
 {
-  this->AddTerm(planarityWeight, std::make_unique<PlanarityCost>());
-  this->AddTerm(orientationWeight, std::make_unique<OrientationCost>());
-  this->AddTerm(shapeWeight, std::make_unique<ShapeCost>());
+  this->AddTerm(weights.Planarity, std::make_unique<PlanarityCost>());
+  this->AddTerm(weights.Orientation, std::make_unique<OrientationCost>());
+  this->AddTerm(weights.Shape, std::make_unique<ShapeCost>());
+  this->AddTerm(weights.Balance, std::make_unique<BalanceCost>());
+  this->AddTerm(weights.Size, std::make_unique<SizeCost>());
 }
 
 void FaceClusterCost::AddTerm(double weight, std::unique_ptr<ClusterCostTerm> term)

@@ -1,11 +1,12 @@
 #pragma once
 /// @file ClusterCostTerms.h
 /// @brief The terms of the face-cluster merge cost (Garland, Willmott, Heckbert 2001):
-/// planarity, orientation and shape. Each term is a small module, as OpenMesh's decimater
+/// planarity, orientation and shape, and a balance term of ours. Each term is a small module, as OpenMesh's decimater
 /// modules are; FaceClusterCost sums them with their weights.
 
 #include "ClusterMoments.h"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <utility>
@@ -21,6 +22,7 @@ struct MergeCandidate
   const ClusterMoments& B;
   const ClusterMoments& Merged;
   const PlaneFit& Fit; ///< least-squares plane of the merged cluster
+  double ModelArea;    ///< area of the whole mesh, in the same (normalised) frame
 };
 
 class ClusterCostTerm
@@ -40,19 +42,27 @@ public:
   double Evaluate(const MergeCandidate& c) const override { return c.Fit.MeanSquaredDistance; }
 };
 
-/// E_dir: area-weighted mean of (1 - n . n_k)^2 of the faces' normals against the plane's.
+/// E_dir: area-weighted mean of (1 - n . n_k)^2 of the face normals n_k against the merged
+/// plane's normal n, taken over each of the two parts and the worse part counts. The mean over
+/// the merged cluster alone (Garland et al.) falls as a/A when a cluster of area A absorbs a
+/// piece of area a across a crease, so large clusters swallow small pieces around corners (on a
+/// tessellated cube, 54 of 768 faces ended in a cluster of another side); the worse part's
+/// mean does not shrink with size.
 class OrientationCost final : public ClusterCostTerm
 {
 public:
   std::string Name() const override { return "Orientation"; }
   double Evaluate(const MergeCandidate& c) const override
   {
-    return c.Merged.OrientationError(c.Fit.Normal());
+    const Vector3 n = c.Fit.Normal();
+    return std::max(c.A.OrientationError(n), c.B.OrientationError(n));
   }
 };
 
-/// E_shape = 1 - max(gamma_A, gamma_B) / gamma_merged with gamma = perimeter^2 / (4 pi area):
-/// positive when the merge makes a more ragged cluster, negative (a bonus) when a rounder one.
+/// E_shape from the irregularity gamma = perimeter^2 / (4 pi area): 1 - gamma_old / gamma_merged
+/// when the merge makes a more ragged cluster (gamma_old = max(gamma_A, gamma_B)), and the
+/// bonus gamma_merged / gamma_old - 1 when a rounder one, so the term stays within [-1, 1] and
+/// a bonus never outweighs a crease.
 class ShapeCost final : public ClusterCostTerm
 {
 public:
@@ -60,11 +70,57 @@ public:
   double Evaluate(const MergeCandidate& c) const override
   {
     const double merged = c.Merged.Irregularity();
-    if (!(merged > 0.0))
+    const double old = std::max(c.A.Irregularity(), c.B.Irregularity());
+    if (!(merged > 0.0) || !(old > 0.0))
     {
       return 0.0;
     }
-    return 1.0 - std::max(c.A.Irregularity(), c.B.Irregularity()) / merged;
+    return merged >= old ? 1.0 - old / merged : merged / old - 1.0;
+  }
+};
+
+/// E_balance = 1 - min(A_A, A_B) / max(A_A, A_B): lopsided merges cost up to 1. Without it, a
+/// large cluster on a flat region absorbs its neighbours one face at a time (the relative
+/// shape change of a big cluster is tiny), the tree degenerates into a chain of depth ~k and the
+/// build grows as k^1.5 (measured: 30 s for a flat 20k-face grid). With it, merges pair
+/// clusters of similar area, the tree is about log k deep, and each level costs O(k).
+class BalanceCost final : public ClusterCostTerm
+{
+public:
+  std::string Name() const override { return "Balance"; }
+  double Evaluate(const MergeCandidate& c) const override
+  {
+    const double larger = std::max(c.A.Area, c.B.Area);
+    return larger > 0.0 ? 1.0 - std::min(c.A.Area, c.B.Area) / larger : 0.0;
+  }
+};
+
+/// Weights of the standard terms. Shape + Balance (0.06) stays below the orientation cost of a
+/// right-angle crease, Orientation x (1 - cos 45)^2 = 0.086, so lopsided or ragged merges in a
+/// plane never outbid a fold; with these weights the six sides of a tessellated cube are the
+/// six clusters of the 6-cut at every tessellation tested (up to 49k faces), while Size 10 or
+/// Shape 0.1 break that. Size 1 keeps the tree shallow (mean leaf depth 48 on a flat 80k-face
+/// grid, against 283 at Size 0.1).
+struct FaceClusterWeights
+{
+  double Planarity = 1.0;
+  double Orientation = 1.0;
+  double Shape = 0.03;
+  double Balance = 0.03;
+  double Size = 1.0;
+};
+
+/// E_size = A_merged / A_model: later merges of larger clusters cost more. The balance term
+/// saturates at 1, so without this, leftover small clusters are all equally cheap to absorb
+/// into any neighbour, and one big cluster sweeps them up one by one at the top of the tree.
+/// With it, a small cluster joins its smallest neighbour first.
+class SizeCost final : public ClusterCostTerm
+{
+public:
+  std::string Name() const override { return "Size"; }
+  double Evaluate(const MergeCandidate& c) const override
+  {
+    return c.ModelArea > 0.0 ? c.Merged.Area / c.ModelArea : 0.0;
   }
 };
 
@@ -72,8 +128,8 @@ public:
 class FaceClusterCost
 {
 public:
-  /// The standard three terms with the given weights.
-  FaceClusterCost(double planarityWeight, double orientationWeight, double shapeWeight);
+  /// The standard terms with the given weights.
+  explicit FaceClusterCost(const FaceClusterWeights& weights);
   FaceClusterCost() = default;
 
   void AddTerm(double weight, std::unique_ptr<ClusterCostTerm> term);

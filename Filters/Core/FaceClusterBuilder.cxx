@@ -152,10 +152,15 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     report.ZeroAreaFaces += tree.Area[f] > 0.0 ? 0 : 1;
   }
 
-  auto price = [this, &moments](Index slotX, Index slotY, double shared) {
+  double modelArea = 0.0;
+  for (const ClusterMoments& m : moments)
+  {
+    modelArea += m.Area;
+  }
+  auto price = [this, &moments, modelArea](Index slotX, Index slotY, double shared) {
     const ClusterMoments merged = ClusterMoments::Merge(moments[slotX], moments[slotY], shared);
     const PlaneFit fit = merged.FitPlane();
-    return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit });
+    return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
   };
 
   std::vector<HeapEntry> storage;

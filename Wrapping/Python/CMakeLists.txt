@@ -3,6 +3,7 @@ set(fcr_python_files
   fcr/__init__.py
   fcr/__main__.py
   fcr/cli.py
+  fcr/files.py
   fcr/progress.py
   fcr/rendering.py)
 set(fcr_python_outputs)
