@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <array>
+#include <exception>
 #include <unordered_set>
 
 vtkStandardNewMacro(vtkFaceClusterHierarchy);
@@ -147,10 +148,19 @@ int vtkFaceClusterHierarchy::RequestData(
     return !this->CheckAbort();
   });
   fcr::FaceClusterBuildReport report;
-  if (!builder.Build(mesh, tree, report))
+  try
   {
-    vtkWarningMacro("Face clustering was aborted; the output has no hierarchy.");
-    return 1;
+    if (!builder.Build(mesh, tree, report))
+    {
+      vtkWarningMacro("Face clustering was aborted; the output has no hierarchy.");
+      return 1;
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("Cannot build a face cluster hierarchy: " << e.what() << ".");
+    output->ShallowCopy(input);
+    return 0;
   }
 
   if (report.ZeroAreaFaces > 0)

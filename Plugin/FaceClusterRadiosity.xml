@@ -31,7 +31,7 @@
       </IdTypeVectorProperty>
       <IntVectorProperty name="GenerateClusterIds" command="SetGenerateClusterIds" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Add the cell array FaceClusterId.</Documentation>
+        <Documentation>Add the cell array FaceClusterId, the cluster of every face at the cut with ClusterCount clusters, for colouring.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ReuseInputHierarchy" command="SetReuseInputHierarchy" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <limits>
 #include <numeric>
-#include <queue>
+#include <stdexcept>
 
 namespace fcr
 {
@@ -23,23 +23,87 @@ struct Neighbour
 };
 
 /// A candidate merge in the heap. Entries are never updated: an entry is stale once either
-/// end has been merged, and is skipped when popped.
+/// end has been merged, and is skipped when popped. 16 bytes, so more of the heap stays in cache
+/// (node ids below 2^31, checked by the builder).
 struct HeapEntry
 {
   double Cost;
-  Index A;
-  Index B;
+  std::int32_t A;
+  std::int32_t B;
 };
-struct CheaperLast
+inline bool Before(const HeapEntry& x, const HeapEntry& y)
 {
-  bool operator()(const HeapEntry& x, const HeapEntry& y) const
+  if (x.Cost != y.Cost)
   {
-    if (x.Cost != y.Cost)
-    {
-      return x.Cost > y.Cost;
-    }
-    return x.A != y.A ? x.A > y.A : x.B > y.B; // deterministic ties
+    return x.Cost < y.Cost;
   }
+  return x.A != y.A ? x.A < y.A : x.B < y.B; // deterministic ties
+}
+
+/// A 4-ary min-heap: half the depth of a binary heap, and the four children of a node share a
+/// cache line, which matters for heaps of tens of millions of entries.
+class MergeQueue
+{
+public:
+  void Reserve(std::size_t n) { this->Entries.reserve(n); }
+  bool Empty() const { return this->Entries.empty(); }
+  const HeapEntry& Top() const { return this->Entries.front(); }
+
+  void Push(const HeapEntry& entry)
+  {
+    std::size_t i = this->Entries.size();
+    this->Entries.push_back(entry);
+    while (i > 0)
+    {
+      const std::size_t parent = (i - 1) / 4;
+      if (!Before(entry, this->Entries[parent]))
+      {
+        break;
+      }
+      this->Entries[i] = this->Entries[parent];
+      i = parent;
+    }
+    this->Entries[i] = entry;
+  }
+
+  void Pop()
+  {
+    const HeapEntry last = this->Entries.back();
+    this->Entries.pop_back();
+    const std::size_t n = this->Entries.size();
+    if (n == 0)
+    {
+      return;
+    }
+    std::size_t i = 0;
+    while (true)
+    {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n)
+      {
+        break;
+      }
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < end; ++c)
+      {
+        if (Before(this->Entries[c], this->Entries[best]))
+        {
+          best = c;
+        }
+      }
+      if (!Before(this->Entries[best], last))
+      {
+        break;
+      }
+      this->Entries[i] = this->Entries[best];
+      i = best;
+    }
+    this->Entries[i] = last;
+  }
+
+private:
+  std::vector<HeapEntry> Entries;
 };
 
 /// Connected pieces of the dual graph: each becomes one tree.
@@ -129,6 +193,10 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   const double scale = diagonal > 0.0 ? 1.0 / diagonal : 1.0;
 
   const Index nodeCount = 2 * k - report.Roots;
+  if (nodeCount > std::numeric_limits<std::int32_t>::max())
+  {
+    throw std::length_error("face clustering supports up to 2^30 faces");
+  }
   tree.Resize(k, nodeCount);
   tree.MeshChecksum = fcr::MeshChecksum(mesh);
 
@@ -163,23 +231,37 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
   };
 
-  std::vector<HeapEntry> storage;
-  storage.reserve(3 * graph.Edges.size() + 16);
-  std::priority_queue<HeapEntry, std::vector<HeapEntry>, CheaperLast> heap(CheaperLast(), std::move(storage));
+  MergeQueue heap;
+  heap.Reserve(6 * graph.Edges.size() + 16); // about 6.5 pushes per merge, measured
   for (const DualEdge& e : graph.Edges)
   {
     adjacency[e.FaceA].push_back({ e.FaceB, e.Length });
     adjacency[e.FaceB].push_back({ e.FaceA, e.Length });
-    heap.push({ price(e.FaceA, e.FaceB, e.Length), e.FaceA, e.FaceB });
+    heap.Push({ price(e.FaceA, e.FaceB, e.Length), static_cast<std::int32_t>(e.FaceA), static_cast<std::int32_t>(e.FaceB) });
   }
+
+  // Neighbour lists are not updated when a neighbour merges: their entries may name merged
+  // nodes, resolved to the live cluster holding them through `live` (union-find with path
+  // halving), and are compacted when their own cluster merges. This keeps each merge's work to
+  // the two merging lists instead of touching every neighbour's list.
+  std::vector<Index> live(nodeCount);
+  std::iota(live.begin(), live.end(), Index(0));
+  auto find = [&live](Index x) {
+    while (live[x] != x)
+    {
+      live[x] = live[live[x]];
+      x = live[x];
+    }
+    return x;
+  };
 
   const Index totalMerges = nodeCount - k;
   Index next = k;
   std::vector<Neighbour> merged;
-  while (!heap.empty())
+  while (!heap.Empty())
   {
-    const HeapEntry top = heap.top();
-    heap.pop();
+    const HeapEntry top = heap.Top();
+    heap.Pop();
     if (tree.Parent[top.A] != -1 || tree.Parent[top.B] != -1)
     {
       continue; // stale
@@ -190,20 +272,22 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     const Index sa = slotOf[a];
     const Index sb = slotOf[b];
 
-    // The merged cluster's neighbours: both lists without a and b, parallel edges fused.
+    // The merged cluster's neighbours: both lists resolved to live clusters, without a and b,
+    // parallel edges fused (their shared lengths add).
     double shared = 0.0;
     merged.clear();
     for (const Index s : { sa, sb })
     {
       for (const Neighbour& n : adjacency[s])
       {
-        if (n.Node == a || n.Node == b)
+        const Index neighbour = find(n.Node);
+        if (neighbour == a || neighbour == b)
         {
           shared += s == sa ? n.SharedLength : 0.0;
         }
         else
         {
-          merged.push_back(n);
+          merged.push_back({ neighbour, n.SharedLength });
         }
       }
     }
@@ -239,16 +323,13 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     moments[sa] = combined;
     slotOf[node] = sa;
     slotOf[a] = slotOf[b] = -1;
+    live[a] = live[b] = node;
     std::vector<Neighbour>().swap(adjacency[sb]);
-    adjacency[sa] = merged;
-    for (const Neighbour& n : merged)
+    adjacency[sa].swap(merged);
+    for (const Neighbour& n : adjacency[sa])
     {
-      std::vector<Neighbour>& theirs = adjacency[slotOf[n.Node]];
-      theirs.erase(std::remove_if(theirs.begin(), theirs.end(),
-                     [a, b](const Neighbour& x) { return x.Node == a || x.Node == b; }),
-        theirs.end());
-      theirs.push_back({ node, n.SharedLength });
-      heap.push({ price(sa, slotOf[n.Node], n.SharedLength), node, n.Node });
+      heap.Push({ price(sa, slotOf[n.Node], n.SharedLength), static_cast<std::int32_t>(node),
+        static_cast<std::int32_t>(n.Node) });
     }
 
     const Index done = node - k + 1;

@@ -36,7 +36,7 @@ public:
   void SetProgressObserver(ProgressObserver observer) { this->Observer = std::move(observer); }
 
   /// Builds the forest for `mesh` into `tree`. Returns false when the observer aborted (the
-  /// tree is then left empty).
+  /// tree is then left empty). Throws std::length_error beyond 2^30 faces.
   bool Build(const TriangleMesh& mesh, FaceClusterTree& tree, FaceClusterBuildReport& report) const;
 
 private:

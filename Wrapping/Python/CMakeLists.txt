@@ -4,6 +4,7 @@ set(fcr_python_files
   fcr/__main__.py
   fcr/cli.py
   fcr/files.py
+  fcr/messages.py
   fcr/progress.py
   fcr/rendering.py)
 set(fcr_python_outputs)

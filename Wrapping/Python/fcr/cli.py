@@ -1,40 +1,11 @@
 """The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]``."""
 import argparse
-import os
 import sys
 import time
 
-from vtkmodules.vtkCommonCore import vtkCommand, vtkOutputWindow
-
 from . import files
+from .messages import MessageCollector
 from .progress import ProgressBar
-
-
-class _Messages:
-    """Collects VTK's error and warning messages from one filter so the command line can print
-    them plainly and fail on errors."""
-
-    def __init__(self, algorithm):
-        self.errors = []
-        self.warnings = []
-        algorithm.AddObserver(vtkCommand.ErrorEvent, self._on_error)
-        algorithm.AddObserver(vtkCommand.WarningEvent, self._on_warning)
-
-    def _on_error(self, caller, event, text=None):
-        self.errors.append(text)
-
-    _on_error.CallDataType = "string0"
-
-    def _on_warning(self, caller, event, text=None):
-        self.warnings.append(text)
-
-    _on_warning.CallDataType = "string0"
-
-
-def _clean(message):
-    # VTK's messages carry the file, line and object address before the text.
-    text = (message or "").strip()
-    return text.split("): ", 1)[-1] if "): " in text else text
 
 
 def _hierarchy(args):
@@ -49,7 +20,7 @@ def _hierarchy(args):
     hierarchy.SetShapeWeight(args.shape_weight)
     hierarchy.SetBalanceWeight(args.balance_weight)
     hierarchy.SetSizeWeight(args.size_weight)
-    messages = _Messages(hierarchy)
+    messages = MessageCollector(hierarchy)
     bar = None if args.quiet else ProgressBar("Face cluster hierarchy")
     if bar:
         bar.watch(hierarchy)
@@ -59,12 +30,15 @@ def _hierarchy(args):
     if bar:
         bar.finish()
     for warning in messages.warnings:
-        print(f"warning: {_clean(warning)}", file=sys.stderr)
+        print(f"warning: {warning}", file=sys.stderr)
     if messages.errors:
         for error in messages.errors:
-            print(f"error: {_clean(error)}", file=sys.stderr)
+            print(f"error: {error}", file=sys.stderr)
         return 1
     output = hierarchy.GetOutput()
+    if output.GetNumberOfCells() == 0:
+        print(f"error: {args.mesh} has no faces to cluster", file=sys.stderr)
+        return 1
     files.write_mesh(output, args.output)
     nodes = output.GetFieldData().GetArray("FaceClusterHierarchyTopology")
     topology_nodes = nodes.GetNumberOfTuples() if nodes else 0
@@ -112,9 +86,6 @@ def build_parser():
 
 def main(argv=None):
     args = build_parser().parse_args(argv)
-    # Our messages go to stderr through the observers above, not VTK's own window.
-    vtkOutputWindow.GetInstance().SetDisplayModeToNever() if hasattr(
-        vtkOutputWindow.GetInstance(), "SetDisplayModeToNever") else None
     try:
         return args.run(args)
     except files.MeshFileError as error:

@@ -3,9 +3,11 @@ import os
 
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
 from vtkmodules.vtkIOGeometry import vtkOBJReader, vtkSTLReader
-from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataWriter
+from vtkmodules.vtkIOLegacy import vtkDataSetReader, vtkPolyDataReader, vtkPolyDataWriter
 from vtkmodules.vtkIOPLY import vtkPLYReader, vtkPLYWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+from .messages import MessageCollector
 
 READERS = {
     ".vtp": vtkXMLPolyDataReader,
@@ -30,7 +32,15 @@ def read_mesh(path):
         raise MeshFileError(f"{path}: no such file")
     reader = READERS[extension]()
     reader.SetFileName(path)
+    if extension == ".vtk" and reader.IsFilePolyData():
+        # Read polydata with its own reader, whose errors we can observe (vtkDataSetReader's
+        # inner reader reports them to the log only).
+        reader = vtkPolyDataReader()
+        reader.SetFileName(path)
+    messages = MessageCollector(reader)
     reader.Update()
+    if messages.errors:
+        raise MeshFileError(f"{path}: {messages.errors[0]}")
     data = reader.GetOutputDataObject(0)
     if data is None or data.GetNumberOfPoints() == 0:
         raise MeshFileError(f"{path}: the file holds no points (unreadable, or empty)")
