@@ -1,1 +1,0 @@
-include("/work/main/Filters/FaceClusterRadiosityFilters.cmake")
