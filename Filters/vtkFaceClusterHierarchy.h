@@ -67,8 +67,8 @@ class FACECLUSTERRADIOSITYFILTERS_EXPORT vtkFaceClusterHierarchy : public vtkPol
 {
 public:
   /**
-   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.03, BalanceWeight 0.03,
-   * SizeWeight 1, ClusterCount 100, GenerateClusterIds on and ReuseInputHierarchy off.
+   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.02, BalanceWeight 0.01,
+   * SizeWeight 3, ClusterCount 100, GenerateClusterIds on and ReuseInputHierarchy off.
    */
   static vtkFaceClusterHierarchy* New();
   vtkTypeMacro(vtkFaceClusterHierarchy, vtkPolyDataAlgorithm);
@@ -96,7 +96,7 @@ public:
   /**
    * Weight of the shape term (growth of irregularity perimeter^2 / (4 pi area)) in the merge
    * cost. It makes clusters compact where planarity does not decide. Above about 0.086 x
-   * OrientationWeight (less BalanceWeight) it can outbid right-angle creases. Default 0.03.
+   * OrientationWeight (less BalanceWeight) it can outbid right-angle creases. Default 0.02.
    */
   vtkSetClampMacro(ShapeWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(ShapeWeight, double);
@@ -105,7 +105,7 @@ public:
   ///@{
   /**
    * Weight of the balance term 1 - min(area) / max(area) of the two clusters in the merge cost.
-   * Default 0.03.
+   * Default 0.01.
    */
   vtkSetClampMacro(BalanceWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(BalanceWeight, double);
@@ -114,7 +114,7 @@ public:
   ///@{
   /**
    * Weight of the size term (merged area over the mesh's area) in the merge cost. It keeps the
-   * tree shallow. Default 1.
+   * tree shallow. Default 3.
    */
   vtkSetClampMacro(SizeWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SizeWeight, double);

@@ -55,7 +55,7 @@
           the fitted plane. It keeps clusters from folding over creases.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="ShapeWeight" command="SetShapeWeight" number_of_elements="1" default_values="0.03" panel_visibility="advanced">
+      <DoubleVectorProperty name="ShapeWeight" command="SetShapeWeight" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the shape term: growth of the irregularity perimeter^2/(4 pi area), with a bounded bonus
@@ -63,14 +63,14 @@
           times OrientationWeight (less BalanceWeight) it can outbid right-angle creases.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="BalanceWeight" command="SetBalanceWeight" number_of_elements="1" default_values="0.03" panel_visibility="advanced">
+      <DoubleVectorProperty name="BalanceWeight" command="SetBalanceWeight" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the balance term 1 - min(area)/max(area) of the two merged clusters: against lopsided
           merges that make the tree a chain.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeWeight" command="SetSizeWeight" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+      <DoubleVectorProperty name="SizeWeight" command="SetSizeWeight" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the size term, the merged area over the mesh's area: small clusters join small

@@ -33,3 +33,12 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   TIMEOUT 300
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# The hierarchy benchmark (run by hand, see Documentation/hierarchy-benchmark.md), and a small
+# smoke run of it so it cannot rot.
+add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)
+target_link_libraries(BenchmarkHierarchy PRIVATE FaceClusterRadiosity::Filters VTK::FiltersCore VTK::CommonCore
+  VTK::CommonDataModel)
+add_test(NAME Benchmark.HierarchySmoke COMMAND BenchmarkHierarchy --faces 20000,80000 --runs 1)
+set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "80000 \\|")

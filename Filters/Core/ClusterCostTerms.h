@@ -95,21 +95,6 @@ public:
   }
 };
 
-/// Weights of the standard terms. Shape + Balance (0.06) stays below the orientation cost of a
-/// right-angle crease, Orientation x (1 - cos 45)^2 = 0.086, so lopsided or ragged merges in a
-/// plane never outbid a fold; with these weights the six sides of a tessellated cube are the
-/// six clusters of the 6-cut at every tessellation tested (up to 49k faces), while Size 10 or
-/// Shape 0.1 break that. Size 1 keeps the tree shallow (mean leaf depth 48 on a flat 80k-face
-/// grid, against 283 at Size 0.1).
-struct FaceClusterWeights
-{
-  double Planarity = 1.0;
-  double Orientation = 1.0;
-  double Shape = 0.03;
-  double Balance = 0.03;
-  double Size = 1.0;
-};
-
 /// E_size = A_merged / A_model: later merges of larger clusters cost more. The balance term
 /// saturates at 1, so without this, leftover small clusters are all equally cheap to absorb
 /// into any neighbour, and one big cluster sweeps them up one by one at the top of the tree.
@@ -122,6 +107,24 @@ public:
   {
     return c.ModelArea > 0.0 ? c.Merged.Area / c.ModelArea : 0.0;
   }
+};
+
+/// Weights of the standard terms. Shape + Balance (0.03) stays well below the orientation cost
+/// of a right-angle crease, Orientation x (1 - cos 45)^2 = 0.086, so ragged or lopsided merges
+/// in a plane never outbid a fold: with these weights the six sides of a tessellated cube are
+/// the six clusters of the 6-cut at every tessellation tested (192 to 49k faces). Balance and
+/// Size keep the tree shallow: mean leaf depth 25 on a flat 80k-face grid and 42 on a bumpy
+/// 320k-face torus (a balanced tree has 16 and 18). Measured trade-offs: Balance 0.03 gives
+/// depth 28 on the grid but 156 on the torus (small leftovers get stranded and are absorbed one
+/// by one); Balance 0 gives 377 on the grid (one cluster sweeps a flat region); Size 10 or
+/// Shape 0.1 break the cube.
+struct FaceClusterWeights
+{
+  double Planarity = 1.0;
+  double Orientation = 1.0;
+  double Shape = 0.02;
+  double Balance = 0.01;
+  double Size = 3.0;
 };
 
 /// Weighted sum of cost terms; terms with zero weight are skipped.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -20,7 +21,11 @@ struct Neighbour
 {
   Index Node;
   double SharedLength;
+  /// Cost of merging with Node, valid while Node is live (a live cluster's moments never
+  /// change); NaN when not priced yet.
+  double Cost;
 };
+constexpr double Unpriced = std::numeric_limits<double>::quiet_NaN();
 
 /// A candidate merge in the heap. Entries are never updated: an entry is stale once either
 /// end has been merged, and is skipped when popped. 16 bytes, so more of the heap stays in cache
@@ -198,7 +203,6 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     throw std::length_error("face clustering supports up to 2^30 faces");
   }
   tree.Resize(k, nodeCount);
-  tree.MeshChecksum = fcr::MeshChecksum(mesh);
 
   // Per live cluster, in a slot: a merged node takes its first child's slot.
   std::vector<ClusterMoments> moments(k);
@@ -231,19 +235,15 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
   };
 
-  MergeQueue heap;
-  heap.Reserve(6 * graph.Edges.size() + 16); // about 6.5 pushes per merge, measured
   for (const DualEdge& e : graph.Edges)
   {
-    adjacency[e.FaceA].push_back({ e.FaceB, e.Length });
-    adjacency[e.FaceB].push_back({ e.FaceA, e.Length });
-    heap.Push({ price(e.FaceA, e.FaceB, e.Length), static_cast<std::int32_t>(e.FaceA), static_cast<std::int32_t>(e.FaceB) });
+    adjacency[e.FaceA].push_back({ e.FaceB, e.Length, Unpriced });
+    adjacency[e.FaceB].push_back({ e.FaceA, e.Length, Unpriced });
   }
 
   // Neighbour lists are not updated when a neighbour merges: their entries may name merged
   // nodes, resolved to the live cluster holding them through `live` (union-find with path
-  // halving), and are compacted when their own cluster merges. This keeps each merge's work to
-  // the two merging lists instead of touching every neighbour's list.
+  // halving), and compacted when the list is next read.
   std::vector<Index> live(nodeCount);
   std::iota(live.begin(), live.end(), Index(0));
   auto find = [&live](Index x) {
@@ -254,6 +254,68 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     }
     return x;
   };
+  // Resolves a live node's list to live neighbours, fused (shared lengths add), sorted by id.
+  // Entries that now name another cluster lose their price.
+  auto compact = [&find](std::vector<Neighbour>& list) {
+    for (Neighbour& n : list)
+    {
+      const Index now = find(n.Node);
+      if (now != n.Node)
+      {
+        n.Node = now;
+        n.Cost = Unpriced;
+      }
+    }
+    std::sort(list.begin(), list.end(), [](const Neighbour& x, const Neighbour& y) { return x.Node < y.Node; });
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < list.size(); ++i)
+    {
+      if (out > 0 && list[out - 1].Node == list[i].Node)
+      {
+        list[out - 1].SharedLength += list[i].SharedLength;
+        list[out - 1].Cost = Unpriced;
+      }
+      else
+      {
+        list[out++] = list[i];
+      }
+    }
+    list.resize(out);
+  };
+
+  // The heap holds one entry per live cluster: its cheapest merge. The entry of x goes stale
+  // when its partner merges elsewhere; popped then, x's cheapest merge is priced anew. The
+  // global order stays exactly greedy: a merge that involves a new cluster c is covered by c's
+  // own entry, and x's other candidates cost at least its stale key.
+  MergeQueue heap;
+  heap.Reserve(2 * static_cast<std::size_t>(k) + 16);
+  auto pushCheapest = [&](Index node) {
+    const Index slot = slotOf[node];
+    bool found = false;
+    HeapEntry best{ 0.0, 0, 0 };
+    for (Neighbour& n : adjacency[slot])
+    {
+      if (std::isnan(n.Cost))
+      {
+        n.Cost = price(slot, slotOf[n.Node], n.SharedLength);
+        ++report.CandidatesPriced;
+      }
+      const HeapEntry candidate{ n.Cost, static_cast<std::int32_t>(node), static_cast<std::int32_t>(n.Node) };
+      if (!found || Before(candidate, best))
+      {
+        best = candidate;
+        found = true;
+      }
+    }
+    if (found)
+    {
+      heap.Push(best);
+    }
+  };
+  for (Index f = 0; f < k; ++f)
+  {
+    pushCheapest(f);
+  }
 
   const Index totalMerges = nodeCount - k;
   Index next = k;
@@ -262,49 +324,40 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   {
     const HeapEntry top = heap.Top();
     heap.Pop();
-    if (tree.Parent[top.A] != -1 || tree.Parent[top.B] != -1)
-    {
-      continue; // stale
-    }
     const Index a = top.A;
     const Index b = top.B;
+    if (tree.Parent[a] != -1)
+    {
+      continue; // the owner merged already
+    }
+    if (tree.Parent[b] != -1)
+    {
+      ++report.StaleCandidates;
+      compact(adjacency[slotOf[a]]);
+      pushCheapest(a);
+      continue;
+    }
     const Index node = next++;
     const Index sa = slotOf[a];
     const Index sb = slotOf[b];
 
-    // The merged cluster's neighbours: both lists resolved to live clusters, without a and b,
-    // parallel edges fused (their shared lengths add).
-    double shared = 0.0;
+    // The merged cluster's neighbours: both lists resolved, without a and b, fused.
     merged.clear();
-    for (const Index s : { sa, sb })
+    merged.insert(merged.end(), adjacency[sa].begin(), adjacency[sa].end());
+    merged.insert(merged.end(), adjacency[sb].begin(), adjacency[sb].end());
+    compact(merged);
+    double shared = 0.0;
+    for (const Neighbour& n : adjacency[sa])
     {
-      for (const Neighbour& n : adjacency[s])
-      {
-        const Index neighbour = find(n.Node);
-        if (neighbour == a || neighbour == b)
-        {
-          shared += s == sa ? n.SharedLength : 0.0;
-        }
-        else
-        {
-          merged.push_back({ neighbour, n.SharedLength });
-        }
-      }
+      shared += find(n.Node) == b ? n.SharedLength : 0.0;
     }
-    std::sort(merged.begin(), merged.end(), [](const Neighbour& x, const Neighbour& y) { return x.Node < y.Node; });
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < merged.size(); ++i)
+    merged.erase(std::remove_if(merged.begin(), merged.end(),
+                   [a, b](const Neighbour& n) { return n.Node == a || n.Node == b; }),
+      merged.end());
+    for (Neighbour& n : merged)
     {
-      if (out > 0 && merged[out - 1].Node == merged[i].Node)
-      {
-        merged[out - 1].SharedLength += merged[i].SharedLength;
-      }
-      else
-      {
-        merged[out++] = merged[i];
-      }
+      n.Cost = Unpriced; // priced against the new cluster
     }
-    merged.resize(out);
 
     const ClusterMoments combined = ClusterMoments::Merge(moments[sa], moments[sb], shared);
     const PlaneFit fit = combined.FitPlane();
@@ -326,11 +379,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     live[a] = live[b] = node;
     std::vector<Neighbour>().swap(adjacency[sb]);
     adjacency[sa].swap(merged);
-    for (const Neighbour& n : adjacency[sa])
-    {
-      heap.Push({ price(sa, slotOf[n.Node], n.SharedLength), static_cast<std::int32_t>(node),
-        static_cast<std::int32_t>(n.Node) });
-    }
+    pushCheapest(node);
 
     const Index done = node - k + 1;
     if (this->Observer && (done & 16383) == 0 && !this->Observer(0.1 + 0.85 * double(done) / double(totalMerges)))

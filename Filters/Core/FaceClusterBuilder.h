@@ -20,6 +20,8 @@ struct FaceClusterBuildReport
   Index Merges = 0;
   Index Roots = 0;
   Index ZeroAreaFaces = 0;
+  Index CandidatesPriced = 0; ///< merge costs evaluated (heap pushes)
+  Index StaleCandidates = 0;  ///< heap entries popped after an end had merged
   double DualGraphSeconds = 0.0;
   double ContractionSeconds = 0.0;
   double LayoutSeconds = 0.0;

@@ -3,6 +3,8 @@
 
 #include "TriangleMesh.h"
 
+#include <cmath>
+
 namespace fcr::fixtures
 {
 
@@ -71,6 +73,35 @@ inline TriangleMesh Cube(int n)
         mesh.Triangles.push_back({ at(0, 0), at(1, 0), at(1, 1) });
         mesh.Triangles.push_back({ at(0, 0), at(1, 1), at(0, 1) });
       }
+    }
+  }
+  return mesh;
+}
+
+/// A closed torus (radii 1 and 0.4) with bumps in two directions, u x v quads split in two,
+/// u = 2 v: curvature everywhere, no flat region.
+inline TriangleMesh BumpyTorus(int v)
+{
+  TriangleMesh mesh;
+  const int u = 2 * v;
+  for (int i = 0; i < u; ++i)
+  {
+    const double a = 2.0 * M_PI * i / u;
+    for (int j = 0; j < v; ++j)
+    {
+      const double b = 2.0 * M_PI * j / v;
+      const double r = 0.4 * (1.0 + 0.08 * std::sin(9.0 * a) * std::cos(6.0 * b) + 0.03 * std::sin(31.0 * a + 17.0 * b));
+      mesh.Points.emplace_back((1.0 + r * std::cos(b)) * std::cos(a), (1.0 + r * std::cos(b)) * std::sin(a), r * std::sin(b));
+    }
+  }
+  for (int i = 0; i < u; ++i)
+  {
+    for (int j = 0; j < v; ++j)
+    {
+      const Index p00 = i * v + j, p10 = ((i + 1) % u) * v + j, p01 = i * v + (j + 1) % v,
+                  p11 = ((i + 1) % u) * v + (j + 1) % v;
+      mesh.Triangles.push_back({ p00, p10, p11 });
+      mesh.Triangles.push_back({ p00, p11, p01 });
     }
   }
   return mesh;

@@ -29,7 +29,7 @@ TEST(FaceClusterBuilder, CubeSidesAreTheSixClustersOfTheCut)
 {
   // A merge across a cube edge costs at least the orientation error of a right-angle fold,
   // (1 - cos 45)^2 = 0.086, more than the shape and balance terms of any in-plane merge can
-  // (0.06): the cut with six clusters must be the six sides.
+  // (0.03): the cut with six clusters must be the six sides.
   const TriangleMesh cube = fixtures::Cube(8);
   const FaceClusterTree tree = BuildTree(cube);
   ASSERT_EQ(tree.Validate(), "");
@@ -137,16 +137,18 @@ TEST(FaceClusterBuilder, FlippedFaceAndDegenerateFacesDoNotBreakTheTree)
   EXPECT_NEAR(tree.Area[tree.Roots.back()], 1.0, 1e-12); // the grid's root was made last
 }
 
-TEST(FaceClusterBuilder, FlatGridGivesAShallowTree)
+namespace
 {
-  // 20k faces on a plane, where only shape, balance and size decide. A perfectly balanced tree
-  // has depth log2(20000) = 14.3; without the balance and size terms the tree was a chain with
-  // mean leaf depth 233 (measured). Measured with the defaults: mean 27.5, deepest 47.
-  const FaceClusterTree tree = BuildTree(fixtures::Grid(100));
-  const Index faces = tree.FaceCount;
+struct Depths
+{
+  double Mean;
+  Index Deepest;
+};
+Depths LeafDepths(const FaceClusterTree& tree)
+{
   Index deepest = 0;
   double total = 0.0;
-  for (Index f = 0; f < faces; ++f)
+  for (Index f = 0; f < tree.FaceCount; ++f)
   {
     Index depth = 0;
     for (Index node = f; tree.Parent[node] >= 0; node = tree.Parent[node])
@@ -156,9 +158,32 @@ TEST(FaceClusterBuilder, FlatGridGivesAShallowTree)
     deepest = std::max(deepest, depth);
     total += double(depth);
   }
-  const double log2k = std::log2(double(faces));
-  EXPECT_LE(total / double(faces), 2.5 * log2k);
-  EXPECT_LE(double(deepest), 4.0 * log2k);
+  return { total / double(tree.FaceCount), deepest };
+}
+} // namespace
+
+TEST(FaceClusterBuilder, FlatGridGivesAShallowTree)
+{
+  // 20k faces on a plane, where only shape, balance and size decide. A balanced tree has depth
+  // log2(20000) = 14.3; without the balance and size terms the tree was a chain with mean leaf
+  // depth 233 (measured).
+  const FaceClusterTree tree = BuildTree(fixtures::Grid(100));
+  const Depths depths = LeafDepths(tree);
+  const double log2k = std::log2(double(tree.FaceCount));
+  EXPECT_LE(depths.Mean, 2.5 * log2k) << "mean leaf depth";
+  EXPECT_LE(double(depths.Deepest), 4.0 * log2k) << "deepest leaf";
+}
+
+TEST(FaceClusterBuilder, CurvedSurfaceGivesAShallowTree)
+{
+  // 20k faces with curvature everywhere: with too strong a balance term, small leftovers get
+  // stranded and are absorbed one at a time by big clusters (mean depth 156 at 320k faces).
+  const FaceClusterTree tree = BuildTree(fixtures::BumpyTorus(50));
+  ASSERT_EQ(tree.Roots.size(), 1u);
+  const Depths depths = LeafDepths(tree);
+  const double log2k = std::log2(double(tree.FaceCount));
+  EXPECT_LE(depths.Mean, 2.5 * log2k) << "mean leaf depth";
+  EXPECT_LE(double(depths.Deepest), 5.0 * log2k) << "deepest leaf";
 }
 
 TEST(FaceClusterBuilder, DeterministicAndChecksummed)

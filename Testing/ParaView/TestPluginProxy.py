@@ -47,7 +47,12 @@ for name in ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "Plana
     if prop is not None:
         doc = prop.GetDocumentation()
         check(doc is not None and len(doc.GetDescription().strip()) > 40, f"property {name} is documented")
-check(hierarchy.GetProperty("ShapeWeight").GetData() == 0.03, "ShapeWeight default 0.03 as in the C++ class")
+# The panel's defaults are the C++ class's (the proxy's object is the real vtkFaceClusterHierarchy).
+algorithm = hierarchy.GetClientSideObject()
+for name in ("PlanarityWeight", "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight"):
+    fresh = type(algorithm)()
+    check(abs(prototype.GetProperty(name).GetElement(0) - getattr(fresh, "Get" + name)()) < 1e-12,
+          f"the panel's default {name} is the class's")
 
 if failures:
     print(f"{len(failures)} checks failed")

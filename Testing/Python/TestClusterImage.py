@@ -17,9 +17,9 @@ import meshes
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
 # vtkTesting's error (vtkImageDifference summed over the image, after its small-shift search) is
-# 0 for identical renderings. Measured here: the 61-cluster cut (one cluster split in two)
-# scores 319 and the 40-cluster cut 1141. VTK's own default threshold, 10, tolerates
-# rasterisation noise and rejects any change of the clustering.
+# 0 for identical renderings. Measured here: the 61-cluster cut (one cluster split in two, and
+# the colours reshuffled) scores 1655 and the 40-cluster cut 1721. VTK's own default threshold,
+# 10, tolerates rasterisation noise and rejects any change of the clustering.
 THRESHOLD = 10.0
 
 

@@ -1,0 +1,231 @@
+// BenchmarkHierarchy: seconds and peak memory of vtkFaceClusterHierarchy against
+// vtkQuadricDecimation (reducing the same mesh to 1%), side by side on procedurally generated
+// meshes. Each measurement runs in a fresh child process so its peak memory is its own; the
+// median of --runs runs is reported.
+//
+//   BenchmarkHierarchy [--faces 100000,1000000,3000000] [--runs 3] [--skip-decimation]
+//
+// The mesh is a closed torus with bumps (ridges in two directions), so clustering meets
+// curvature everywhere and no flat region makes it easy.
+
+#include "vtkFaceClusterHierarchy.h"
+
+#include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkQuadricDecimation.h"
+#include "vtkSmartPointer.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// A bumpy torus with about `faces` triangles (u x v quads, u = 2 v, two triangles each).
+vtkSmartPointer<vtkPolyData> BumpyTorus(long faces)
+{
+  const long v = std::max(3L, std::lround(std::sqrt(faces / 4.0)));
+  const long u = 2 * v;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(u * v);
+  const double R = 1.0, r = 0.4;
+  for (long i = 0; i < u; ++i)
+  {
+    const double a = 2.0 * M_PI * double(i) / double(u);
+    for (long j = 0; j < v; ++j)
+    {
+      const double b = 2.0 * M_PI * double(j) / double(v);
+      const double bump = 1.0 + 0.08 * std::sin(9.0 * a) * std::cos(6.0 * b) + 0.03 * std::sin(31.0 * a + 17.0 * b);
+      const double rr = r * bump;
+      points->SetPoint(i * v + j, (R + rr * std::cos(b)) * std::cos(a), (R + rr * std::cos(b)) * std::sin(a),
+        rr * std::sin(b));
+    }
+  }
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(2 * u * v, 6 * u * v);
+  for (long i = 0; i < u; ++i)
+  {
+    for (long j = 0; j < v; ++j)
+    {
+      const vtkIdType p00 = i * v + j, p10 = ((i + 1) % u) * v + j, p01 = i * v + (j + 1) % v,
+                      p11 = ((i + 1) % u) * v + (j + 1) % v;
+      const vtkIdType t0[3] = { p00, p10, p11 };
+      const vtkIdType t1[3] = { p00, p11, p01 };
+      polys->InsertNextCell(3, t0);
+      polys->InsertNextCell(3, t1);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+/// A line of /proc/self/status in kB (VmRSS, VmHWM).
+long StatusKilobytes(const char* key)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.rfind(key, 0) == 0)
+    {
+      return std::atol(line.c_str() + std::strlen(key) + 1);
+    }
+  }
+  return -1;
+}
+
+struct Measurement
+{
+  double Seconds = 0.0;
+  double PeakMiB = 0.0;     ///< peak resident memory of the process
+  double IncreaseMiB = 0.0; ///< peak minus the resident memory before the filter ran
+  long Faces = 0;
+  long OutputCells = 0;
+};
+
+/// Runs one measurement in a child process and reads the result back through a pipe.
+Measurement InChild(long faces, bool decimation)
+{
+  int channel[2];
+  if (pipe(channel) != 0)
+  {
+    std::perror("pipe");
+    std::exit(1);
+  }
+  const pid_t pid = fork();
+  if (pid == 0)
+  {
+    close(channel[0]);
+    Measurement m;
+    vtkSmartPointer<vtkPolyData> mesh = BumpyTorus(faces);
+    m.Faces = mesh->GetNumberOfCells();
+    const long before = StatusKilobytes("VmRSS:");
+    const auto start = std::chrono::steady_clock::now();
+    if (decimation)
+    {
+      vtkNew<vtkQuadricDecimation> decimate;
+      decimate->SetInputData(mesh);
+      decimate->SetTargetReduction(0.99);
+      decimate->Update();
+      m.OutputCells = decimate->GetOutput()->GetNumberOfCells();
+    }
+    else
+    {
+      vtkNew<vtkFaceClusterHierarchy> hierarchy;
+      hierarchy->SetInputData(mesh);
+      hierarchy->Update();
+      vtkDataArray* topology = hierarchy->GetOutput()->GetFieldData()->GetArray("FaceClusterHierarchyTopology");
+      m.OutputCells = topology ? topology->GetNumberOfTuples() : 0;
+    }
+    m.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const long peak = StatusKilobytes("VmHWM:");
+    m.PeakMiB = peak / 1024.0;
+    m.IncreaseMiB = (peak - before) / 1024.0;
+    if (write(channel[1], &m, sizeof m) != sizeof m)
+    {
+      _exit(1);
+    }
+    _exit(0);
+  }
+  close(channel[1]);
+  Measurement m;
+  const ssize_t got = read(channel[0], &m, sizeof m);
+  close(channel[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (got != sizeof m || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  {
+    std::fprintf(stderr, "measurement failed (%ld faces, %s)\n", faces, decimation ? "decimation" : "hierarchy");
+    std::exit(1);
+  }
+  return m;
+}
+
+Measurement Median(std::vector<Measurement> runs)
+{
+  std::sort(runs.begin(), runs.end(), [](const Measurement& a, const Measurement& b) { return a.Seconds < b.Seconds; });
+  return runs[runs.size() / 2];
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::vector<long> sizes = { 100000, 1000000, 3000000 };
+  int runs = 3;
+  bool decimation = true;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    if (arg == "--faces" && i + 1 < argc)
+    {
+      sizes.clear();
+      std::stringstream list(argv[++i]);
+      std::string item;
+      while (std::getline(list, item, ','))
+      {
+        sizes.push_back(std::atol(item.c_str()));
+      }
+    }
+    else if (arg == "--runs" && i + 1 < argc)
+    {
+      runs = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (arg == "--skip-decimation")
+    {
+      decimation = false;
+    }
+    else
+    {
+      std::fprintf(stderr, "usage: %s [--faces N,N,...] [--runs N] [--skip-decimation]\n", argv[0]);
+      return 2;
+    }
+  }
+
+  std::printf("bumpy torus; median of %d runs, each in its own process; memory = peak RSS (increase over the mesh)\n", runs);
+  std::printf("%10s | %-26s %9s %19s | %-26s %9s %19s | %8s\n", "faces", "vtkFaceClusterHierarchy", "s", "peak MiB (+)",
+    "vtkQuadricDecimation 1%", "s", "peak MiB (+)", "speedup");
+  double firstPerFaceLog = 0.0;
+  for (const long size : sizes)
+  {
+    std::vector<Measurement> ours, theirs;
+    for (int r = 0; r < runs; ++r)
+    {
+      ours.push_back(InChild(size, false));
+      if (decimation)
+      {
+        theirs.push_back(InChild(size, true));
+      }
+    }
+    const Measurement h = Median(ours);
+    const double perFaceLog = h.Seconds / (double(h.Faces) * std::log2(double(h.Faces)));
+    if (firstPerFaceLog == 0.0)
+    {
+      firstPerFaceLog = perFaceLog;
+    }
+    std::printf("%10ld | %-26s %9.2f %10.0f (+%6.0f) |", h.Faces, "", h.Seconds, h.PeakMiB, h.IncreaseMiB);
+    if (decimation)
+    {
+      const Measurement q = Median(theirs);
+      std::printf(" %-26s %9.2f %10.0f (+%6.0f) | %7.1fx", "", q.Seconds, q.PeakMiB, q.IncreaseMiB, q.Seconds / h.Seconds);
+    }
+    std::printf("   s/(k log2 k) relative to the first size: %.2f\n", perFaceLog / firstPerFaceLog);
+    std::fflush(stdout);
+  }
+  return 0;
+}
