@@ -40,5 +40,4 @@ add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)
 target_link_libraries(BenchmarkHierarchy PRIVATE FaceClusterRadiosity::Filters VTK::FiltersCore VTK::CommonCore
   VTK::CommonDataModel)
 add_test(NAME Benchmark.HierarchySmoke COMMAND BenchmarkHierarchy --faces 20000,80000 --runs 1)
-set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300
-  PASS_REGULAR_EXPRESSION "80000 \\|")
+set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300)

@@ -157,6 +157,19 @@ Measurement InChild(long faces, bool decimation)
   return m;
 }
 
+/// A result that is not what the filter should give fails the benchmark (and its ctest smoke run).
+void Validate(const Measurement& m, bool decimation)
+{
+  const bool ok = decimation ? (m.OutputCells > m.Faces / 200 && m.OutputCells < m.Faces / 50)
+                             : m.OutputCells == 2 * m.Faces - 1; // the torus is one piece: one tree
+  if (!ok)
+  {
+    std::fprintf(stderr, "%s on %ld faces gave %ld %s\n", decimation ? "decimation" : "hierarchy", m.Faces,
+      m.OutputCells, decimation ? "cells" : "nodes");
+    std::exit(1);
+  }
+}
+
 Measurement Median(std::vector<Measurement> runs)
 {
   std::sort(runs.begin(), runs.end(), [](const Measurement& a, const Measurement& b) { return a.Seconds < b.Seconds; });
@@ -207,9 +220,11 @@ int main(int argc, char* argv[])
     for (int r = 0; r < runs; ++r)
     {
       ours.push_back(InChild(size, false));
+      Validate(ours.back(), false);
       if (decimation)
       {
         theirs.push_back(InChild(size, true));
+        Validate(theirs.back(), true);
       }
     }
     const Measurement h = Median(ours);
