@@ -21,29 +21,25 @@
 #include <algorithm>
 #include <array>
 #include <exception>
-#include <unordered_set>
 
 vtkStandardNewMacro(vtkFaceClusterHierarchy);
 
 namespace
 {
-/// Faces with the same three vertices as an earlier face, in any order.
+/// Faces with the same three vertices as an earlier face, in any order (sorted, not hashed:
+/// a sort of packed triples is several times faster than a hash set at millions of faces).
 vtkIdType CountDuplicateFaces(const fcr::TriangleMesh& mesh)
 {
-  struct Hash
-  {
-    std::size_t operator()(const fcr::Triangle& t) const
-    {
-      return std::hash<fcr::Index>()(t[0] * 73856093 ^ t[1] * 19349663 ^ t[2] * 83492791);
-    }
-  };
-  std::unordered_set<fcr::Triangle, Hash> seen;
-  seen.reserve(mesh.Triangles.size());
-  vtkIdType duplicates = 0;
-  for (fcr::Triangle t : mesh.Triangles)
+  fcr::LargeVector<fcr::Triangle> sorted(mesh.Triangles);
+  for (fcr::Triangle& t : sorted)
   {
     std::sort(t.begin(), t.end());
-    duplicates += seen.insert(t).second ? 0 : 1;
+  }
+  std::sort(sorted.begin(), sorted.end());
+  vtkIdType duplicates = 0;
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+  {
+    duplicates += sorted[i] == sorted[i - 1] ? 1 : 0;
   }
   return duplicates;
 }

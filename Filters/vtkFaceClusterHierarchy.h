@@ -47,7 +47,7 @@
  * NaN or infinite coordinates are refused. The build takes memory of about 400 bytes per face.
  *
  * @sa
- * B. Walter Willmott, Paul S. Heckbert, Michael Garland, "Face Cluster Radiosity",
+ * Andrew J. Willmott, Paul S. Heckbert, Michael Garland, "Face Cluster Radiosity",
  * Eurographics Rendering Workshop 1999. vtkQuadricDecimation, the primal simplification
  * that face clustering is the dual of.
  */

@@ -7,6 +7,7 @@
 #include "vtkNew.h"
 #include "vtkTypeUInt64Array.h"
 
+#include <cstring>
 #include <sstream>
 
 namespace vtkFaceClusterHierarchyArrays
@@ -69,15 +70,7 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   mesh->SetValue(1, tree.MeshChecksum);
 
   auto topology = Make<vtkIdTypeArray>(TopologyName, TopologyComponents, n);
-  auto area = Make<vtkDoubleArray>(AreaName, 1, n);
-  auto normalSum = Make<vtkDoubleArray>(NormalSumName, 3, n);
-  auto centroid = Make<vtkDoubleArray>(CentroidName, 3, n);
-  auto box = Make<vtkDoubleArray>(BoxName, BoxComponents, n);
-  auto cost = Make<vtkDoubleArray>(MergeCostName, 1, n);
   vtkIdType* t = topology->GetPointer(0);
-  double* s = normalSum->GetPointer(0);
-  double* c = centroid->GetPointer(0);
-  double* b = box->GetPointer(0);
   for (vtkIdType i = 0; i < n; ++i)
   {
     t[5 * i + 0] = tree.Parent[i];
@@ -85,20 +78,21 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
     t[5 * i + 2] = tree.SecondChild[i];
     t[5 * i + 3] = tree.FaceBegin[i];
     t[5 * i + 4] = tree.FaceEnd[i];
-    area->SetValue(i, tree.Area[i]);
-    cost->SetValue(i, tree.MergeCost[i]);
-    for (int j = 0; j < 3; ++j)
-    {
-      s[3 * i + j] = tree.NormalSum[i][j];
-      c[3 * i + j] = tree.Centroid[i][j];
-      b[15 * i + j] = tree.Box[i].Center[j];
-      b[15 * i + 12 + j] = tree.Box[i].HalfExtents[j];
-    }
-    for (int j = 0; j < 9; ++j)
-    {
-      b[15 * i + 3 + j] = tree.Box[i].Axes.data()[j]; // column-major
-    }
   }
+  // The per-node geometry is stored as contiguous doubles in the tree: copy it as it lies.
+  static_assert(sizeof(fcr::Vector3) == 3 * sizeof(double), "Vector3 is 3 packed doubles");
+  static_assert(sizeof(fcr::OrientedBox) == BoxComponents * sizeof(double),
+    "OrientedBox is center, column-major axes, half extents: 15 packed doubles");
+  auto area = Make<vtkDoubleArray>(AreaName, 1, n);
+  auto normalSum = Make<vtkDoubleArray>(NormalSumName, 3, n);
+  auto centroid = Make<vtkDoubleArray>(CentroidName, 3, n);
+  auto box = Make<vtkDoubleArray>(BoxName, BoxComponents, n);
+  auto cost = Make<vtkDoubleArray>(MergeCostName, 1, n);
+  std::memcpy(area->GetPointer(0), tree.Area.data(), n * sizeof(double));
+  std::memcpy(normalSum->GetPointer(0), tree.NormalSum.data(), n * sizeof(fcr::Vector3));
+  std::memcpy(centroid->GetPointer(0), tree.Centroid.data(), n * sizeof(fcr::Vector3));
+  std::memcpy(box->GetPointer(0), tree.Box.data(), n * sizeof(fcr::OrientedBox));
+  std::memcpy(cost->GetPointer(0), tree.MergeCost.data(), n * sizeof(double));
   auto order = Make<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount);
   std::copy(tree.FaceOrder.begin(), tree.FaceOrder.end(), order->GetPointer(0));
 
@@ -174,9 +168,6 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
   tree.Resize(faces, n);
   tree.MeshChecksum = mesh->GetValue(1);
   const vtkIdType* t = topology->GetPointer(0);
-  const double* s = normalSum->GetPointer(0);
-  const double* c = centroid->GetPointer(0);
-  const double* b = box->GetPointer(0);
   for (vtkIdType i = 0; i < n; ++i)
   {
     tree.Parent[i] = t[5 * i + 0];
@@ -184,24 +175,16 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
     tree.SecondChild[i] = t[5 * i + 2];
     tree.FaceBegin[i] = t[5 * i + 3];
     tree.FaceEnd[i] = t[5 * i + 4];
-    tree.Area[i] = area->GetValue(i);
-    tree.MergeCost[i] = cost->GetValue(i);
-    for (int j = 0; j < 3; ++j)
-    {
-      tree.NormalSum[i][j] = s[3 * i + j];
-      tree.Centroid[i][j] = c[3 * i + j];
-      tree.Box[i].Center[j] = b[15 * i + j];
-      tree.Box[i].HalfExtents[j] = b[15 * i + 12 + j];
-    }
-    for (int j = 0; j < 9; ++j)
-    {
-      tree.Box[i].Axes.data()[j] = b[15 * i + 3 + j];
-    }
     if (tree.Parent[i] == -1)
     {
       tree.Roots.push_back(i);
     }
   }
+  std::memcpy(tree.Area.data(), area->GetPointer(0), n * sizeof(double));
+  std::memcpy(tree.NormalSum.data(), normalSum->GetPointer(0), n * sizeof(fcr::Vector3));
+  std::memcpy(tree.Centroid.data(), centroid->GetPointer(0), n * sizeof(fcr::Vector3));
+  std::memcpy(tree.Box.data(), box->GetPointer(0), n * sizeof(fcr::OrientedBox));
+  std::memcpy(tree.MergeCost.data(), cost->GetPointer(0), n * sizeof(double));
   std::copy(order->GetPointer(0), order->GetPointer(0) + faces, tree.FaceOrder.begin());
   const std::string structural = tree.Validate();
   if (!structural.empty())

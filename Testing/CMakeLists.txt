@@ -31,6 +31,7 @@ add_test(NAME ParaView.TestPluginProxy
     "$<TARGET_FILE:FaceClusterRadiosity>" "${CMAKE_SOURCE_DIR}/Data/bunny.vtp")
 set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 

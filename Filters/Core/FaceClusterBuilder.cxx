@@ -108,22 +108,26 @@ public:
   }
 
 private:
-  std::vector<HeapEntry> Entries;
+  LargeVector<HeapEntry> Entries;
 };
 
-/// Connected pieces of the dual graph: each becomes one tree.
-Index CountComponents(Index faceCount, const std::vector<DualEdge>& edges)
+/// Union-find with path halving: the representative of x's set.
+Index FindRepresentative(LargeVector<Index>& parent, Index x)
 {
-  std::vector<Index> parent(faceCount);
+  while (parent[x] != x)
+  {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/// Connected pieces of the dual graph: each becomes one tree.
+Index CountComponents(Index faceCount, const LargeVector<DualEdge>& edges)
+{
+  LargeVector<Index> parent(faceCount);
   std::iota(parent.begin(), parent.end(), Index(0));
-  auto find = [&parent](Index x) {
-    while (parent[x] != x)
-    {
-      parent[x] = parent[parent[x]];
-      x = parent[x];
-    }
-    return x;
-  };
+  auto find = [&parent](Index x) { return FindRepresentative(parent, x); };
   Index components = faceCount;
   for (const DualEdge& e : edges)
   {
@@ -205,9 +209,9 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   tree.Resize(k, nodeCount);
 
   // Per live cluster, in a slot: a merged node takes its first child's slot.
-  std::vector<ClusterMoments> moments(k);
-  std::vector<std::vector<Neighbour>> adjacency(k);
-  std::vector<Index> slotOf(nodeCount, -1);
+  LargeVector<ClusterMoments> moments(k);
+  LargeVector<std::vector<Neighbour>> adjacency(k);
+  LargeVector<Index> slotOf(nodeCount, -1);
   for (Index f = 0; f < k; ++f)
   {
     const Triangle& t = mesh.Triangles[f];
@@ -244,16 +248,9 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   // Neighbour lists are not updated when a neighbour merges: their entries may name merged
   // nodes, resolved to the live cluster holding them through `live` (union-find with path
   // halving), and compacted when the list is next read.
-  std::vector<Index> live(nodeCount);
+  LargeVector<Index> live(nodeCount);
   std::iota(live.begin(), live.end(), Index(0));
-  auto find = [&live](Index x) {
-    while (live[x] != x)
-    {
-      live[x] = live[live[x]];
-      x = live[x];
-    }
-    return x;
-  };
+  auto find = [&live](Index x) { return FindRepresentative(live, x); };
   // Resolves a live node's list to live neighbours, fused (shared lengths add), sorted by id.
   // Entries that now name another cluster lose their price.
   auto compact = [&find](std::vector<Neighbour>& list) {

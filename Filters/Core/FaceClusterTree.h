@@ -6,6 +6,7 @@
 /// the cut with k - m clusters.
 
 #include "OrientedBox.h"
+#include "LargeArray.h"
 #include "TriangleMesh.h"
 
 #include <string>
@@ -24,22 +25,22 @@ public:
   std::uint64_t MeshChecksum = 0;
 
   // Topology, one entry per node. -1 where there is none.
-  std::vector<Index> Parent;
-  std::vector<Index> FirstChild;
-  std::vector<Index> SecondChild;
+  LargeVector<Index> Parent;
+  LargeVector<Index> FirstChild;
+  LargeVector<Index> SecondChild;
   /// The node's faces are FaceOrder[FaceBegin[n] .. FaceEnd[n]).
-  std::vector<Index> FaceBegin;
-  std::vector<Index> FaceEnd;
+  LargeVector<Index> FaceBegin;
+  LargeVector<Index> FaceEnd;
 
   // Geometry, one entry per node, in the mesh's own coordinates.
-  std::vector<double> Area;
-  std::vector<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
-  std::vector<Vector3> Centroid;  ///< area-weighted
-  std::vector<OrientedBox> Box;   ///< contains the node's faces; Axes.col(2) is the fitted normal
-  std::vector<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
+  LargeVector<double> Area;
+  LargeVector<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
+  LargeVector<Vector3> Centroid;  ///< area-weighted
+  LargeVector<OrientedBox> Box;   ///< contains the node's faces; Axes.col(2) is the fitted normal
+  LargeVector<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
 
   /// Faces permuted so that every node owns one contiguous range.
-  std::vector<Index> FaceOrder;
+  LargeVector<Index> FaceOrder;
   /// Nodes without parent, ascending.
   std::vector<Index> Roots;
 

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "LargeArray.h"
+
 namespace fcr
 {
 
@@ -18,10 +20,10 @@ using Triangle = std::array<Index, 3>;
 
 struct TriangleMesh
 {
-  std::vector<Vector3> Points;
+  LargeVector<Vector3> Points;
   /// Vertex ids in right-hand order: the face's normal (and the side it emits from) is
   /// (p1 - p0) x (p2 - p0).
-  std::vector<Triangle> Triangles;
+  LargeVector<Triangle> Triangles;
 
   Index FaceCount() const { return static_cast<Index>(this->Triangles.size()); }
 

@@ -47,12 +47,16 @@ for name in ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "Plana
     if prop is not None:
         doc = prop.GetDocumentation()
         check(doc is not None and len(doc.GetDescription().strip()) > 40, f"property {name} is documented")
-# The panel's defaults are the C++ class's (the proxy's object is the real vtkFaceClusterHierarchy).
-algorithm = hierarchy.GetClientSideObject()
-for name in ("PlanarityWeight", "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight"):
-    fresh = type(algorithm)()
-    check(abs(prototype.GetProperty(name).GetElement(0) - getattr(fresh, "Get" + name)()) < 1e-12,
-          f"the panel's default {name} is the class's")
+# The panel's defaults are the C++ class's (the VTK Python package, built against the same VTK,
+# imports in pvbatch too).
+from fcr import vtkFaceClusterHierarchy  # noqa: E402
+
+fresh = vtkFaceClusterHierarchy()
+for name in ("PlanarityWeight", "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight",
+             "ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy"):
+    panel = prototype.GetProperty(name).GetElement(0)
+    check(abs(panel - float(getattr(fresh, "Get" + name)())) < 1e-12,
+          f"the panel's default {name} ({panel}) is the class's ({getattr(fresh, 'Get' + name)()})")
 
 if failures:
     print(f"{len(failures)} checks failed")
