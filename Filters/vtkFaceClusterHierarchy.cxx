@@ -63,6 +63,7 @@ vtkFaceClusterHierarchy::vtkFaceClusterHierarchy()
   this->ShapeWeight = defaults.Shape;
   this->BalanceWeight = defaults.Balance;
   this->SizeWeight = defaults.Size;
+  this->CoverageWeight = defaults.Coverage;
 }
 
 int vtkFaceClusterHierarchy::RequestData(
@@ -137,7 +138,7 @@ int vtkFaceClusterHierarchy::RequestData(
   const vtkIdType duplicates = CountDuplicateFaces(mesh);
   const fcr::FaceClusterCost cost(
     fcr::FaceClusterWeights{ this->PlanarityWeight, this->OrientationWeight, this->ShapeWeight, this->BalanceWeight,
-      this->SizeWeight });
+      this->SizeWeight, this->CoverageWeight });
   fcr::FaceClusterBuilder builder(cost);
   builder.SetProgressObserver([this](double fraction) {
     this->UpdateProgress(fraction);
@@ -206,6 +207,7 @@ void vtkFaceClusterHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ShapeWeight: " << this->ShapeWeight << "\n";
   os << indent << "BalanceWeight: " << this->BalanceWeight << "\n";
   os << indent << "SizeWeight: " << this->SizeWeight << "\n";
+  os << indent << "CoverageWeight: " << this->CoverageWeight << "\n";
   os << indent << "ClusterCount: " << this->ClusterCount << "\n";
   os << indent << "GenerateClusterIds: " << (this->GenerateClusterIds ? "On" : "Off") << "\n";
   os << indent << "ReuseInputHierarchy: " << (this->ReuseInputHierarchy ? "On" : "Off") << "\n";

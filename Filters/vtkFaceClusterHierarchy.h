@@ -18,9 +18,11 @@
  *   rounder merges bounded at -1 (ShapeWeight);
  * - balance: 1 - min(area_a, area_b) / max(area_a, area_b), against lopsided merges
  *   (BalanceWeight);
- * - size: merged area over the mesh's area, so small clusters join small neighbours first
- *   (SizeWeight).
- * Balance and size are ours: without them one cluster on a flat region absorbs its neighbours
+ * - size: log2 of the merged area over the mesh's area, so small clusters join small
+ *   neighbours first (SizeWeight);
+ * - coverage: the merged area over the mesh's area, which evens out coarse cuts
+ *   (CoverageWeight).
+ * Balance, size and coverage are ours: without them one cluster on a flat region absorbs its neighbours
  * one by one, the tree becomes a chain and the build grows as k^1.5. The orientation term
  * counts the worse of the two parts, so a small piece folded across a crease is never cheap to
  * absorb. All terms come from moments summed over the faces, so a merge costs O(1) and the
@@ -67,8 +69,8 @@ class FACECLUSTERRADIOSITYFILTERS_EXPORT vtkFaceClusterHierarchy : public vtkPol
 {
 public:
   /**
-   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.02, BalanceWeight 0.01,
-   * SizeWeight 3, ClusterCount 100, GenerateClusterIds on and ReuseInputHierarchy off.
+   * Construct with PlanarityWeight 1, OrientationWeight 1, ShapeWeight 0.02, BalanceWeight 0.005,
+   * SizeWeight 0.005, CoverageWeight 1, ClusterCount 100, GenerateClusterIds on and ReuseInputHierarchy off.
    */
   static vtkFaceClusterHierarchy* New();
   vtkTypeMacro(vtkFaceClusterHierarchy, vtkPolyDataAlgorithm);
@@ -105,7 +107,8 @@ public:
   ///@{
   /**
    * Weight of the balance term 1 - min(area) / max(area) of the two clusters in the merge cost.
-   * Default 0.01.
+   * Keep it at most SizeWeight: above, small leftovers wait until their neighbours are big and
+   * the tree turns into chains. Default 0.005.
    */
   vtkSetClampMacro(BalanceWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(BalanceWeight, double);
@@ -113,11 +116,22 @@ public:
 
   ///@{
   /**
-   * Weight of the size term (merged area over the mesh's area) in the merge cost. It keeps the
-   * tree shallow. Default 3.
+   * Weight of the size term log2(merged area / mesh area) in the merge cost: every doubling of
+   * a cluster costs the same, so small clusters join small neighbours first at every scale and
+   * the tree stays shallow. Default 0.005.
    */
   vtkSetClampMacro(SizeWeight, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(SizeWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the coverage term (merged area over the mesh's area) in the merge cost: clusters
+   * covering much of the model cost more, which keeps the clusters of coarse cuts of similar
+   * size. Default 1.
+   */
+  vtkSetClampMacro(CoverageWeight, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CoverageWeight, double);
   ///@}
 
   ///@{
@@ -169,6 +183,7 @@ protected:
   double ShapeWeight;
   double BalanceWeight;
   double SizeWeight;
+  double CoverageWeight;
   vtkIdType ClusterCount = 100;
   bool GenerateClusterIds = true;
   bool ReuseInputHierarchy = false;

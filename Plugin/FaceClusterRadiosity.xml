@@ -63,18 +63,25 @@
           times OrientationWeight (less BalanceWeight) it can outbid right-angle creases.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="BalanceWeight" command="SetBalanceWeight" number_of_elements="1" default_values="0.01" panel_visibility="advanced">
+      <DoubleVectorProperty name="BalanceWeight" command="SetBalanceWeight" number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the balance term 1 - min(area)/max(area) of the two merged clusters: against lopsided
-          merges that make the tree a chain.
+          merges that make the tree a chain. Keep it at most SizeWeight.
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SizeWeight" command="SetSizeWeight" number_of_elements="1" default_values="3.0" panel_visibility="advanced">
+      <DoubleVectorProperty name="SizeWeight" command="SetSizeWeight" number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Weight of the size term, the merged area over the mesh's area: small clusters join small
-          neighbours first, which keeps the tree shallow.
+          Weight of the size term log2(merged area / mesh area): every doubling of a cluster costs the same,
+          so small clusters join small neighbours first and the tree stays shallow.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CoverageWeight" command="SetCoverageWeight" number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Weight of the coverage term, the merged area over the mesh's area: clusters that cover much of the
+          model cost more, which keeps the clusters of coarse cuts of similar size.
         </Documentation>
       </DoubleVectorProperty>
       <PropertyGroup label="Merge Cost">
@@ -83,6 +90,7 @@
         <Property name="ShapeWeight"/>
         <Property name="BalanceWeight"/>
         <Property name="SizeWeight"/>
+        <Property name="CoverageWeight"/>
       </PropertyGroup>
       <PropertyGroup label="Viewing">
         <Property name="ClusterCount"/>

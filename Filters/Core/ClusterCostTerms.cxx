@@ -10,6 +10,7 @@ FaceClusterCost::FaceClusterCost(const FaceClusterWeights& weights)
   this->AddTerm(weights.Shape, std::make_unique<ShapeCost>());
   this->AddTerm(weights.Balance, std::make_unique<BalanceCost>());
   this->AddTerm(weights.Size, std::make_unique<SizeCost>());
+  this->AddTerm(weights.Coverage, std::make_unique<CoverageCost>());
 }
 
 void FaceClusterCost::AddTerm(double weight, std::unique_ptr<ClusterCostTerm> term)

@@ -7,6 +7,7 @@
 #include "ClusterMoments.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <utility>
@@ -95,36 +96,51 @@ public:
   }
 };
 
-/// E_size = A_merged / A_model: later merges of larger clusters cost more. The balance term
-/// saturates at 1, so without this, leftover small clusters are all equally cheap to absorb
-/// into any neighbour, and one big cluster sweeps them up one by one at the top of the tree.
-/// With it, a small cluster joins its smallest neighbour first.
+/// E_size = log2(A_merged / A_model): merges of larger clusters cost more, by the same amount
+/// for each doubling at every scale. A linear A_merged / A_model fades for the small clusters of
+/// a large mesh: the tree deepened with the face count (mean leaf depth 42, 78, 140 at 320k, 1M,
+/// 3M faces of a bumpy torus), where the logarithm keeps it near 25.
 class SizeCost final : public ClusterCostTerm
 {
 public:
   std::string Name() const override { return "Size"; }
   double Evaluate(const MergeCandidate& c) const override
   {
+    return c.ModelArea > 0.0 && c.Merged.Area > 0.0 ? std::log2(c.Merged.Area / c.ModelArea) : -64.0;
+  }
+};
+
+/// E_coverage = A_merged / A_model: clusters that cover much of the model cost more. It matters
+/// only near the top of the tree, where it keeps the clusters of a coarse cut of similar size
+/// (on the bunny's 100-cut without it, one smooth cluster covered the whole flank).
+class CoverageCost final : public ClusterCostTerm
+{
+public:
+  std::string Name() const override { return "Coverage"; }
+  double Evaluate(const MergeCandidate& c) const override
+  {
     return c.ModelArea > 0.0 ? c.Merged.Area / c.ModelArea : 0.0;
   }
 };
 
-/// Weights of the standard terms. Shape + Balance (0.03) stays well below the orientation cost
-/// of a right-angle crease, Orientation x (1 - cos 45)^2 = 0.086, so ragged or lopsided merges
-/// in a plane never outbid a fold: with these weights the six sides of a tessellated cube are
-/// the six clusters of the 6-cut at every tessellation tested (192 to 49k faces). Balance and
-/// Size keep the tree shallow: mean leaf depth 25 on a flat 80k-face grid and 42 on a bumpy
-/// 320k-face torus (a balanced tree has 16 and 18). Measured trade-offs: Balance 0.03 gives
-/// depth 28 on the grid but 156 on the torus (small leftovers get stranded and are absorbed one
-/// by one); Balance 0 gives 377 on the grid (one cluster sweeps a flat region); Size 10 or
-/// Shape 0.1 break the cube.
+/// Weights of the standard terms, chosen by measurement (Documentation/face-cluster-hierarchy.md):
+/// - Shape + Balance (0.025) stays below the orientation cost of a right-angle crease,
+///   Orientation x (1 - cos 45)^2 = 0.086, so ragged or lopsided merges in a plane never outbid
+///   a fold: the six sides of a tessellated cube are the 6-cut from 192 to 49k faces.
+/// - Balance at most Size: above (Balance 0.007 with Size 0.005) small leftovers wait until their
+///   neighbours are big and are absorbed one by one, and a flat 80k-face grid's tree became a
+///   chain of mean leaf depth 235; with these weights it is 16.4, and 23.1 on a bumpy 1M-face
+///   torus (a balanced tree has 16.3 and 19.9).
+/// - Coverage 1 evens out coarse cuts without deepening the tree (mean depth 23.6 on the 320k
+///   torus, against 25.4 without).
 struct FaceClusterWeights
 {
   double Planarity = 1.0;
   double Orientation = 1.0;
   double Shape = 0.02;
-  double Balance = 0.01;
-  double Size = 3.0;
+  double Balance = 0.005;
+  double Size = 0.005;
+  double Coverage = 1.0;
 };
 
 /// Weighted sum of cost terms; terms with zero weight are skipped.

@@ -6,6 +6,7 @@
 #include "TriangleMesh.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace fcr
 {
@@ -21,6 +22,9 @@ struct PlaneFit
   Vector3 Normal() const { return this->Axes.col(2); }
 };
 
+/// A symmetric 3x3 matrix as its six distinct entries: xx, xy, xz, yy, yz, zz.
+using Symmetric3 = Eigen::Matrix<double, 6, 1>;
+
 /// Moments integrated over the surface of a cluster's faces (area-weighted, so they do not
 /// depend on how finely a region is tessellated). Points are taken in a frame where the model
 /// fits a unit box, so fit errors mean the same on every model.
@@ -28,9 +32,9 @@ struct ClusterMoments
 {
   double Area = 0.0;                                          ///< sum A_k
   Vector3 FirstMoment = Vector3::Zero();                      ///< integral of p dA
-  Eigen::Matrix3d SecondMoment = Eigen::Matrix3d::Zero();     ///< integral of p p^T dA
+  Symmetric3 SecondMoment = Symmetric3::Zero();               ///< integral of p p^T dA
   Vector3 NormalSum = Vector3::Zero();                        ///< S = sum A_k n_k (paper eq. 1)
-  Eigen::Matrix3d NormalSecondMoment = Eigen::Matrix3d::Zero(); ///< sum A_k n_k n_k^T
+  Symmetric3 NormalSecondMoment = Symmetric3::Zero();         ///< sum A_k n_k n_k^T
   double Perimeter = 0.0; ///< boundary length; merges subtract twice the shared length
 
   /// Moments of one triangle with corners a, b, c (already in the normalised frame).
@@ -42,7 +46,13 @@ struct ClusterMoments
   Vector3 Centroid() const;
 
   /// Least-squares plane and principal axes (Eigen's closed-form 3x3 symmetric eigen solver).
-  PlaneFit FitPlane() const;
+  /// With principalAxes false, only the normal and the fit error are solved for (what a merge
+  /// cost needs, at a third of the work) and the first two axes are some orthonormal
+  /// completion of the normal.
+  PlaneFit FitPlane(bool principalAxes = true) const;
+
+  /// The covariance of the surface's points (times the area).
+  Eigen::Matrix3d Covariance() const;
 
   /// E_dir: area-weighted mean of (1 - n . n_k)^2 for a unit normal n, as a quadric in n.
   double OrientationError(const Vector3& n) const;

@@ -235,7 +235,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   }
   auto price = [this, &moments, modelArea](Index slotX, Index slotY, double shared) {
     const ClusterMoments merged = ClusterMoments::Merge(moments[slotX], moments[slotY], shared);
-    const PlaneFit fit = merged.FitPlane();
+    const PlaneFit fit = merged.FitPlane(false); // the terms need the normal, not the in-plane axes
     return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
   };
 
@@ -288,6 +288,15 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   heap.Reserve(2 * static_cast<std::size_t>(k) + 16);
   auto pushCheapest = [&](Index node) {
     const Index slot = slotOf[node];
+    // The neighbours' moments lie anywhere in memory: ask for all of them before pricing, so
+    // the cache misses overlap instead of queueing.
+    for (const Neighbour& n : adjacency[slot])
+    {
+      if (std::isnan(n.Cost))
+      {
+        __builtin_prefetch(&moments[slotOf[n.Node]]);
+      }
+    }
     bool found = false;
     HeapEntry best{ 0.0, 0, 0 };
     for (Neighbour& n : adjacency[slot])

@@ -47,18 +47,20 @@ TEST(ClusterCostTerms, WeightedSumOfTerms)
   const double fitError = 2.0 / 48.0;
   const double dirError = std::pow(1.0 - std::sqrt(0.5), 2);
   const double shape = ShapeCost().Evaluate(candidate);
-  auto weighted = [&candidate](
-                    double planarity, double orientation, double shapeWeight, double balance, double size) {
-    return FaceClusterCost(FaceClusterWeights{ planarity, orientation, shapeWeight, balance, size })
+  auto weighted = [&candidate](double planarity, double orientation, double shapeWeight, double balance,
+                    double size, double coverage = 0.0) {
+    return FaceClusterCost(FaceClusterWeights{ planarity, orientation, shapeWeight, balance, size, coverage })
       .Evaluate(candidate);
   };
   EXPECT_NEAR(weighted(1, 0, 0, 0, 0), fitError, 1e-12);
   EXPECT_NEAR(weighted(0, 1, 0, 0, 0), dirError, 1e-12);
   EXPECT_NEAR(weighted(0, 0, 0, 1, 0), 0.0, 1e-12);      // equal areas: balanced
-  EXPECT_NEAR(weighted(0, 0, 0, 0, 1), 2.0 / 8.0, 1e-12); // merged area over model area
-  EXPECT_NEAR(weighted(2, 3, 5, 7, 11), 2 * fitError + 3 * dirError + 5 * shape + 11 * 0.25, 1e-12);
-  EXPECT_EQ(FaceClusterCost(FaceClusterWeights{ 0, 0, 0, 0, 0 }).Terms().size(), 0u);
-  EXPECT_EQ(FaceClusterCost(FaceClusterWeights()).Terms().size(), 5u);
+  EXPECT_NEAR(weighted(0, 0, 0, 0, 1), -2.0, 1e-12); // log2 of merged area 2 over model area 8
+  EXPECT_NEAR(weighted(0, 0, 0, 0, 0, 1), 0.25, 1e-12); // merged area over model area
+  EXPECT_NEAR(
+    weighted(2, 3, 5, 7, 11, 13), 2 * fitError + 3 * dirError + 5 * shape - 11 * 2.0 + 13 * 0.25, 1e-12);
+  EXPECT_EQ(FaceClusterCost(FaceClusterWeights{ 0, 0, 0, 0, 0, 0 }).Terms().size(), 0u);
+  EXPECT_EQ(FaceClusterCost(FaceClusterWeights()).Terms().size(), 6u);
 }
 
 TEST(ClusterCostTerms, SmallPieceAcrossACreaseIsNeverCheap)

@@ -39,9 +39,9 @@ TEST(ClusterMoments, SecondMomentIsTheExactIntegral)
 {
   // Integral of x^2 over the triangle (0,0),(1,0),(0,1) is 1/12; of x y is 1/24.
   const auto m = ClusterMoments::FromTriangle(Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0, 1, 0));
-  EXPECT_NEAR(m.SecondMoment(0, 0), 1.0 / 12.0, 1e-15);
-  EXPECT_NEAR(m.SecondMoment(0, 1), 1.0 / 24.0, 1e-15);
-  EXPECT_NEAR(m.SecondMoment(2, 2), 0.0, 1e-15);
+  EXPECT_NEAR(m.Covariance()(0, 0) + m.FirstMoment.x() * m.FirstMoment.x() / m.Area, 1.0 / 12.0, 1e-15);
+  EXPECT_NEAR(m.Covariance()(0, 1) + m.FirstMoment.x() * m.FirstMoment.y() / m.Area, 1.0 / 24.0, 1e-15);
+  EXPECT_NEAR(m.Covariance()(2, 2), 0.0, 1e-15);
 }
 
 TEST(ClusterMoments, CoplanarFacesFitExactly)
@@ -79,6 +79,24 @@ TEST(ClusterMoments, DegenerateTriangleAddsNoSurface)
   EXPECT_EQ(m.Irregularity(), 0.0);
   EXPECT_EQ(m.FitPlane().MeanSquaredDistance, 0.0);
   EXPECT_DOUBLE_EQ(m.Perimeter, 4.0);
+}
+
+TEST(ClusterMoments, NormalOnlyFitAgreesWithTheFullSolve)
+{
+  const ClusterMoments fold = ClusterMoments::Merge(FloorSquare(), WallSquare(), 1.0);
+  const ClusterMoments bent = ClusterMoments::Merge(
+    fold, ClusterMoments::FromTriangle(Vector3(1, 0, 0), Vector3(1.5, 0.2, 0.7), Vector3(1, 1, 0)), 1.0);
+  for (const ClusterMoments* m : { &fold, &bent })
+  {
+    const fcr::PlaneFit full = m->FitPlane();
+    const fcr::PlaneFit quick = m->FitPlane(false);
+    EXPECT_NEAR(quick.Normal().dot(full.Normal()), 1.0, 1e-12);
+    EXPECT_NEAR(quick.MeanSquaredDistance, full.MeanSquaredDistance, 1e-14);
+    EXPECT_TRUE((quick.Axes.transpose() * quick.Axes).isApprox(Eigen::Matrix3d::Identity(), 1e-12));
+  }
+  // A single triangle's in-plane eigenvalues may repeat; the smallest (0) does not.
+  const auto single = ClusterMoments::FromTriangle(Vector3(0, 0, 0), Vector3(1, 0, 0), Vector3(0.5, 0.866, 0));
+  EXPECT_NEAR(std::abs(single.FitPlane(false).Normal().z()), 1.0, 1e-12);
 }
 
 TEST(ClusterMoments, FitAxesAreRightHandedAndOrthonormal)

@@ -29,7 +29,7 @@ TEST(FaceClusterBuilder, CubeSidesAreTheSixClustersOfTheCut)
 {
   // A merge across a cube edge costs at least the orientation error of a right-angle fold,
   // (1 - cos 45)^2 = 0.086, more than the shape and balance terms of any in-plane merge can
-  // (0.03): the cut with six clusters must be the six sides.
+  // (0.025): the cut with six clusters must be the six sides.
   const TriangleMesh cube = fixtures::Cube(8);
   const FaceClusterTree tree = BuildTree(cube);
   ASSERT_EQ(tree.Validate(), "");
@@ -165,25 +165,27 @@ Depths LeafDepths(const FaceClusterTree& tree)
 TEST(FaceClusterBuilder, FlatGridGivesAShallowTree)
 {
   // 20k faces on a plane, where only shape, balance and size decide. A balanced tree has depth
-  // log2(20000) = 14.3; without the balance and size terms the tree was a chain with mean leaf
-  // depth 233 (measured).
+  // log2(20000) = 14.3. Measured: mean 14.4, deepest 16; without the balance and size terms the
+  // tree was a chain of mean leaf depth 233, and with balance above size, 122.
   const FaceClusterTree tree = BuildTree(fixtures::Grid(100));
   const Depths depths = LeafDepths(tree);
   const double log2k = std::log2(double(tree.FaceCount));
-  EXPECT_LE(depths.Mean, 2.5 * log2k) << "mean leaf depth";
-  EXPECT_LE(double(depths.Deepest), 4.0 * log2k) << "deepest leaf";
+  EXPECT_LE(depths.Mean, 1.5 * log2k) << "mean leaf depth";
+  EXPECT_LE(double(depths.Deepest), 2.5 * log2k) << "deepest leaf";
 }
 
 TEST(FaceClusterBuilder, CurvedSurfaceGivesAShallowTree)
 {
-  // 20k faces with curvature everywhere: with too strong a balance term, small leftovers get
-  // stranded and are absorbed one at a time by big clusters (mean depth 156 at 320k faces).
+  // 20k faces with curvature everywhere. Measured: mean 17.1, deepest 25 (log2 k = 14.3). With
+  // too strong a balance term small leftovers got stranded and were absorbed one at a time by
+  // big clusters (mean depth 156 at 320k faces); with a linear size term the depth grew with
+  // the face count (140 at 3M).
   const FaceClusterTree tree = BuildTree(fixtures::BumpyTorus(50));
   ASSERT_EQ(tree.Roots.size(), 1u);
   const Depths depths = LeafDepths(tree);
   const double log2k = std::log2(double(tree.FaceCount));
-  EXPECT_LE(depths.Mean, 2.5 * log2k) << "mean leaf depth";
-  EXPECT_LE(double(depths.Deepest), 5.0 * log2k) << "deepest leaf";
+  EXPECT_LE(depths.Mean, 1.8 * log2k) << "mean leaf depth";
+  EXPECT_LE(double(depths.Deepest), 3.0 * log2k) << "deepest leaf";
 }
 
 TEST(FaceClusterBuilder, DeterministicAndChecksummed)

@@ -41,7 +41,7 @@ menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
 check(menu is not None and menu.GetAttribute("category") == "Radiosity", "the proxy is in the Radiosity category")
 check(prototype.GetDocumentation().GetDescription() is not None, "the proxy has documentation")
 for name in ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "PlanarityWeight",
-             "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight"):
+             "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight", "CoverageWeight"):
     prop = prototype.GetProperty(name)
     check(prop is not None, f"property {name} exists")
     if prop is not None:
@@ -53,7 +53,7 @@ from fcr import vtkFaceClusterHierarchy  # noqa: E402
 
 fresh = vtkFaceClusterHierarchy()
 for name in ("PlanarityWeight", "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight",
-             "ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy"):
+             "CoverageWeight", "ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy"):
     panel = prototype.GetProperty(name).GetElement(0)
     check(abs(panel - float(getattr(fresh, "Get" + name)())) < 1e-12,
           f"the panel's default {name} ({panel}) is the class's ({getattr(fresh, 'Get' + name)()})")

@@ -17,9 +17,10 @@ import meshes
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
 # vtkTesting's error (vtkImageDifference summed over the image, after its small-shift search) is
-# 0 for identical renderings. Measured here: the 61-cluster cut (one cluster split in two, and
-# the colours reshuffled) scores 1655 and the 40-cluster cut 1721. VTK's own default threshold,
-# 10, tolerates rasterisation noise and rejects any change of the clustering.
+# 0 for identical renderings. Measured here against the 60-cluster baseline: the 61-cut (one
+# cluster split in two, and the colours reshuffled) scores 1996, the 59-cut 2228, the 40-cut
+# 2968. VTK's own default threshold, 10, tolerates rasterisation noise and rejects any visible
+# change of the clustering.
 THRESHOLD = 10.0
 
 
@@ -51,9 +52,9 @@ class ClusterImage(unittest.TestCase):
     def test_comparison_catches_a_different_clustering(self):
         # Guard against a comparison that passes anything.
         with meshes.quiet_pipeline():
-            passed, error = image_error(render_window(cluster_count=61), BASELINE)
+            passed, error = image_error(render_window(cluster_count=59), BASELINE)
         self.assertFalse(passed)
-        self.assertGreater(error, 10 * THRESHOLD)
+        self.assertGreater(error, 50 * THRESHOLD)
 
 
 if __name__ == "__main__":

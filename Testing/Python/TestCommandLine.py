@@ -22,7 +22,7 @@ class CommandLine(unittest.TestCase):
         self.assertIn("hierarchy", result.stdout)
         result = fcr("hierarchy", "--help")
         self.assertEqual(result.returncode, 0)
-        for option in ("--clusters", "--png", "--shape-weight", "--balance-weight", "--size-weight"):
+        for option in ("--clusters", "--png", "--shape-weight", "--balance-weight", "--size-weight", "--coverage-weight"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):

@@ -20,6 +20,7 @@ def _hierarchy(args):
     hierarchy.SetShapeWeight(args.shape_weight)
     hierarchy.SetBalanceWeight(args.balance_weight)
     hierarchy.SetSizeWeight(args.size_weight)
+    hierarchy.SetCoverageWeight(args.coverage_weight)
     messages = MessageCollector(hierarchy)
     bar = None if args.quiet else ProgressBar("Face cluster hierarchy")
     if bar:
@@ -75,7 +76,8 @@ def build_parser():
     defaults = vtkFaceClusterHierarchy()
     for name, text in (("planarity", "plane fit error"), ("orientation", "normals against the plane"),
                        ("shape", "irregularity growth"), ("balance", "lopsided merges"),
-                       ("size", "merged area over mesh area")):
+                       ("size", "log2 of merged area over mesh area"),
+                       ("coverage", "merged area over mesh area")):
         value = getattr(defaults, f"Get{name.capitalize()}Weight")()
         hierarchy.add_argument(f"--{name}-weight", type=float, default=value,
                                help=f"weight of the {name} term ({text}); default {value:g}")
