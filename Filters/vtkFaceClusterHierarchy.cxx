@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <array>
 #include <exception>
+#include <functional>
+#include <future>
 
 vtkStandardNewMacro(vtkFaceClusterHierarchy);
 
@@ -135,7 +137,8 @@ int vtkFaceClusterHierarchy::RequestData(
   // Any hierarchy riding on the input belongs to another build.
   vtkFaceClusterHierarchyArrays::Remove(output->GetFieldData());
 
-  const vtkIdType duplicates = CountDuplicateFaces(mesh);
+  // Counting duplicates only reads the mesh: do it on another thread during the build.
+  std::future<vtkIdType> duplicates = std::async(std::launch::async, CountDuplicateFaces, std::cref(mesh));
   const fcr::FaceClusterCost cost(
     fcr::FaceClusterWeights{ this->PlanarityWeight, this->OrientationWeight, this->ShapeWeight, this->BalanceWeight,
       this->SizeWeight, this->CoverageWeight });
@@ -149,12 +152,14 @@ int vtkFaceClusterHierarchy::RequestData(
   {
     if (!builder.Build(mesh, tree, report))
     {
+      duplicates.wait();
       vtkWarningMacro("Face clustering was aborted; the output has no hierarchy.");
       return 1;
     }
   }
   catch (const std::exception& e)
   {
+    duplicates.wait();
     vtkErrorMacro("Cannot build a face cluster hierarchy: " << e.what() << ".");
     output->ShallowCopy(input);
     return 0;
@@ -165,9 +170,10 @@ int vtkFaceClusterHierarchy::RequestData(
     vtkWarningMacro(<< report.ZeroAreaFaces << " of " << mesh.FaceCount()
                     << " faces have zero area; they are kept in the hierarchy with no weight.");
   }
-  if (duplicates > 0)
+  const vtkIdType duplicateCount = duplicates.get();
+  if (duplicateCount > 0)
   {
-    vtkWarningMacro(<< duplicates << " faces repeat the vertices of another face.");
+    vtkWarningMacro(<< duplicateCount << " faces repeat the vertices of another face.");
   }
   const auto& graph = report.Graph;
   if (graph.RefusedFaces > 0 || graph.IgnoredNonManifoldIncidences > 0)

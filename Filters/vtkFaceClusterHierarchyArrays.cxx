@@ -1,5 +1,7 @@
 #include "vtkFaceClusterHierarchyArrays.h"
 
+#include "LargeArray.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -20,13 +22,18 @@ constexpr int BoxComponents = 15;     // center (3), axes as columns (9), half e
 const char* const AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
   NormalSumName, CentroidName, BoxName, MergeCostName };
 
+/// A named array of the given shape. Its memory comes from fcr::AllocateLarge: at millions of
+/// nodes, faulting in VTK's ordinary 4 KiB pages took 4 s of a 3M-face build's encoding.
 template <typename ArrayT>
 vtkNew<ArrayT> Make(const char* name, int components, vtkIdType tuples)
 {
+  using Value = typename ArrayT::ValueType;
   vtkNew<ArrayT> array;
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(tuples);
+  const vtkIdType values = components * tuples;
+  auto* memory = static_cast<Value*>(fcr::AllocateLarge(static_cast<std::size_t>(values) * sizeof(Value)));
+  array->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return array;
 }
 

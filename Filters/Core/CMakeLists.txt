@@ -9,5 +9,6 @@ add_library(fcrCore STATIC
   OrientedBox.cxx
   TriangleMesh.cxx)
 target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore)
+find_package(Threads REQUIRED)
+target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore Threads::Threads)
 set_target_properties(fcrCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

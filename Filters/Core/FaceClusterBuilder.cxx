@@ -1,11 +1,14 @@
 #include "FaceClusterBuilder.h"
 
+#include "ParallelFor.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <thread>
 
 namespace fcr
 {
@@ -178,17 +181,6 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     return true;
   }
 
-  auto start = Clock::now();
-  const DualGraph graph = DualGraph::Build(mesh);
-  report.Graph = graph.Stats;
-  report.Roots = CountComponents(k, graph.Edges);
-  report.DualGraphSeconds = SecondsSince(start);
-  if (this->Observer && !this->Observer(0.1))
-  {
-    return false;
-  }
-
-  start = Clock::now();
   // Moments are taken where the model fits a unit box, so costs mean the same on every model.
   Vector3 lo = Vector3::Constant(std::numeric_limits<double>::max());
   Vector3 hi = -lo;
@@ -201,32 +193,66 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   const double diagonal = (hi - lo).norm();
   const double scale = diagonal > 0.0 ? 1.0 / diagonal : 1.0;
 
+  // The faces' moments need no connectivity: compute them while OpenMesh builds the dual graph.
+  auto start = Clock::now();
+  LargeVector<ClusterMoments> moments(k);
+  const unsigned threads = this->Threads;
+  std::thread momentsWorker([&]() {
+    ParallelFor(k, [&](Index begin, Index end) {
+      for (Index f = begin; f < end; ++f)
+      {
+        const Triangle& t = mesh.Triangles[f];
+        moments[f] = ClusterMoments::FromTriangle(
+          (mesh.Points[t[0]] - center) * scale, (mesh.Points[t[1]] - center) * scale, (mesh.Points[t[2]] - center) * scale);
+      }
+    }, threads);
+  });
+  DualGraph graph;
+  try
+  {
+    graph = DualGraph::Build(mesh);
+  }
+  catch (...)
+  {
+    momentsWorker.join();
+    throw;
+  }
+  momentsWorker.join();
+  report.Graph = graph.Stats;
+  report.Roots = CountComponents(k, graph.Edges);
+  report.DualGraphSeconds = SecondsSince(start);
+  if (this->Observer && !this->Observer(0.1))
+  {
+    return false;
+  }
+
+  start = Clock::now();
   const Index nodeCount = 2 * k - report.Roots;
   if (nodeCount > std::numeric_limits<std::int32_t>::max())
   {
     throw std::length_error("face clustering supports up to 2^30 faces");
   }
   tree.Resize(k, nodeCount);
+  ParallelFor(k, [&](Index begin, Index end) {
+    for (Index f = begin; f < end; ++f)
+    {
+      const Triangle& t = mesh.Triangles[f];
+      const Vector3& a = mesh.Points[t[0]];
+      const Vector3& b = mesh.Points[t[1]];
+      const Vector3& c = mesh.Points[t[2]];
+      const Vector3 doubleAreaNormal = (b - a).cross(c - a);
+      tree.Area[f] = 0.5 * doubleAreaNormal.norm();
+      tree.NormalSum[f] = 0.5 * doubleAreaNormal;
+      tree.Centroid[f] = (a + b + c) / 3.0;
+      tree.Box[f] = OrientedBox::AroundTriangle(TriangleAxes(a, b, c), a, b, c);
+    }
+  }, threads);
+  report.ZeroAreaFaces = std::count_if(tree.Area.begin(), tree.Area.begin() + k, [](double a) { return !(a > 0.0); });
 
   // Per live cluster, in a slot: a merged node takes its first child's slot.
-  LargeVector<ClusterMoments> moments(k);
   LargeVector<std::vector<Neighbour>> adjacency(k);
   LargeVector<Index> slotOf(nodeCount, -1);
-  for (Index f = 0; f < k; ++f)
-  {
-    const Triangle& t = mesh.Triangles[f];
-    const Vector3& a = mesh.Points[t[0]];
-    const Vector3& b = mesh.Points[t[1]];
-    const Vector3& c = mesh.Points[t[2]];
-    moments[f] = ClusterMoments::FromTriangle((a - center) * scale, (b - center) * scale, (c - center) * scale);
-    slotOf[f] = f;
-    const Vector3 doubleAreaNormal = (b - a).cross(c - a);
-    tree.Area[f] = 0.5 * doubleAreaNormal.norm();
-    tree.NormalSum[f] = 0.5 * doubleAreaNormal;
-    tree.Centroid[f] = (a + b + c) / 3.0;
-    tree.Box[f] = OrientedBox::AroundTriangle(TriangleAxes(a, b, c), a, b, c);
-    report.ZeroAreaFaces += tree.Area[f] > 0.0 ? 0 : 1;
-  }
+  std::iota(slotOf.begin(), slotOf.begin() + k, Index(0));
 
   double modelArea = 0.0;
   for (const ClusterMoments& m : moments)
@@ -239,11 +265,24 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
   };
 
-  for (const DualEdge& e : graph.Edges)
+  // Every dual edge is priced once, in parallel, for both of its faces' lists.
+  LargeVector<double> edgeCost(graph.Edges.size());
+  ParallelFor(static_cast<Index>(graph.Edges.size()), [&](Index begin, Index end) {
+    for (Index i = begin; i < end; ++i)
+    {
+      const DualEdge& e = graph.Edges[i];
+      edgeCost[i] = price(e.FaceA, e.FaceB, e.Length);
+    }
+  }, threads);
+  report.CandidatesPriced += static_cast<Index>(graph.Edges.size());
+  for (std::size_t i = 0; i < graph.Edges.size(); ++i)
   {
-    adjacency[e.FaceA].push_back({ e.FaceB, e.Length, Unpriced });
-    adjacency[e.FaceB].push_back({ e.FaceA, e.Length, Unpriced });
+    const DualEdge& e = graph.Edges[i];
+    adjacency[e.FaceA].push_back({ e.FaceB, e.Length, edgeCost[i] });
+    adjacency[e.FaceB].push_back({ e.FaceA, e.Length, edgeCost[i] });
   }
+  LargeVector<double>().swap(edgeCost);
+  LargeVector<DualEdge>().swap(graph.Edges);
 
   // Neighbour lists are not updated when a neighbour merges: their entries may name merged
   // nodes, resolved to the live cluster holding them through `live` (union-find with path
@@ -323,6 +362,8 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     pushCheapest(f);
   }
 
+  report.LeafSeconds = SecondsSince(start);
+  start = Clock::now();
   const Index totalMerges = nodeCount - k;
   Index next = k;
   std::vector<Neighbour> merged;

@@ -23,6 +23,7 @@ struct FaceClusterBuildReport
   Index CandidatesPriced = 0; ///< merge costs evaluated (heap pushes)
   Index StaleCandidates = 0;  ///< heap entries popped after an end had merged
   double DualGraphSeconds = 0.0;
+  double LeafSeconds = 0.0; ///< moments, boxes and first prices of the faces
   double ContractionSeconds = 0.0;
   double LayoutSeconds = 0.0;
 };
@@ -37,6 +38,10 @@ public:
 
   void SetProgressObserver(ProgressObserver observer) { this->Observer = std::move(observer); }
 
+  /// Threads for the per-face work (0, the default: one per hardware thread). The tree is the
+  /// same for any number.
+  void SetThreadCount(unsigned threads) { this->Threads = threads; }
+
   /// Builds the forest for `mesh` into `tree`. Returns false when the observer aborted (the
   /// tree is then left empty). Throws std::length_error beyond 2^30 faces.
   bool Build(const TriangleMesh& mesh, FaceClusterTree& tree, FaceClusterBuildReport& report) const;
@@ -44,6 +49,7 @@ public:
 private:
   const FaceClusterCost& Cost;
   ProgressObserver Observer;
+  unsigned Threads = 0;
 };
 
 } // namespace fcr

@@ -17,6 +17,30 @@
 namespace fcr
 {
 
+/// Memory for `bytes` bytes, backed by huge pages when large; release it with std::free (so a
+/// VTK array can take it over with VTK_DATA_ARRAY_FREE).
+inline void* AllocateLarge(std::size_t bytes)
+{
+  constexpr std::size_t hugePage = std::size_t(2) << 20;
+  if (bytes < (std::size_t(4) << 20))
+  {
+    void* memory = std::malloc(bytes > 0 ? bytes : 1);
+    if (!memory)
+    {
+      throw std::bad_alloc();
+    }
+    return memory;
+  }
+  const std::size_t rounded = (bytes + hugePage - 1) / hugePage * hugePage;
+  void* memory = std::aligned_alloc(hugePage, rounded);
+  if (!memory)
+  {
+    throw std::bad_alloc();
+  }
+  madvise(memory, rounded, MADV_HUGEPAGE); // advice only: without THP it is plain memory
+  return memory;
+}
+
 template <typename T>
 struct LargeArrayAllocator
 {
@@ -37,14 +61,7 @@ struct LargeArrayAllocator
     {
       return std::allocator<T>().allocate(n);
     }
-    const std::size_t rounded = (bytes + HugePage - 1) / HugePage * HugePage;
-    void* memory = std::aligned_alloc(HugePage, rounded);
-    if (!memory)
-    {
-      throw std::bad_alloc();
-    }
-    madvise(memory, rounded, MADV_HUGEPAGE); // advice only: without THP it is plain memory
-    return static_cast<T*>(memory);
+    return static_cast<T*>(AllocateLarge(bytes));
   }
 
   void deallocate(T* memory, std::size_t n) noexcept

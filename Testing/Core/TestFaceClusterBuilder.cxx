@@ -202,6 +202,28 @@ TEST(FaceClusterBuilder, DeterministicAndChecksummed)
   EXPECT_NE(MeshChecksum(moved), a.MeshChecksum);
 }
 
+TEST(FaceClusterBuilder, SameTreeForAnyThreadCount)
+{
+  const TriangleMesh mesh = fixtures::BumpyTorus(120); // 28,800 faces: several chunks
+  const FaceClusterCost cost{ FaceClusterWeights() };
+  FaceClusterTree trees[3];
+  const unsigned threads[3] = { 1, 2, 3 };
+  for (int i = 0; i < 3; ++i)
+  {
+    FaceClusterBuilder builder(cost);
+    builder.SetThreadCount(threads[i]);
+    FaceClusterBuildReport report;
+    ASSERT_TRUE(builder.Build(mesh, trees[i], report));
+  }
+  for (int i = 1; i < 3; ++i)
+  {
+    EXPECT_EQ(trees[i].Parent, trees[0].Parent);
+    EXPECT_EQ(trees[i].FaceOrder, trees[0].FaceOrder);
+    EXPECT_EQ(trees[i].MergeCost, trees[0].MergeCost);
+    EXPECT_EQ(trees[i].Area, trees[0].Area);
+  }
+}
+
 TEST(FaceClusterBuilder, ObserverCanAbort)
 {
   const FaceClusterCost cost{ FaceClusterWeights() };

@@ -5,7 +5,7 @@ import tempfile
 import unittest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkDoubleArray
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
@@ -95,7 +95,12 @@ class HierarchyPipeline(unittest.TestCase):
     def test_quads_are_triangulated_with_their_cell_data(self):
         mesh = meshes.grid(4, quads=True)
         meshes.add_cell_array(mesh, "Emission")
+        note = vtkStringArray()
+        note.SetName("Note")
+        note.InsertNextValue("scanned 2026")
+        mesh.GetFieldData().AddArray(note)
         out, _ = run(mesh)
+        self.assertEqual(out.GetFieldData().GetAbstractArray("Note").GetValue(0), "scanned 2026")
         self.assertEqual(out.GetNumberOfCells(), 32)
         emission = vtk_to_numpy(out.GetCellData().GetArray("Emission"))
         # Each quad's value appears on its two triangles.

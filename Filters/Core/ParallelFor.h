@@ -1,0 +1,46 @@
+#pragma once
+/// @file ParallelFor.h
+/// @brief Runs body(begin, end) over [0, n) split into one contiguous chunk per hardware thread.
+///
+/// For the per-face work of the hierarchy build, where every item is independent and writes
+/// only its own slots: the result is the same for any number of threads. The core stays free of
+/// VTK, so this is plain std::thread rather than vtkSMPTools.
+
+#include <algorithm>
+#include <cstdint>
+#include <thread>
+#include <vector>
+
+namespace fcr
+{
+
+/// threads = 0: one per hardware thread.
+template <typename Body>
+void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::int64_t grain = 16384)
+{
+  const std::int64_t hardware = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  const std::int64_t chunks = std::min(hardware, std::max<std::int64_t>(1, n / grain));
+  if (chunks <= 1)
+  {
+    body(std::int64_t(0), n);
+    return;
+  }
+  const std::int64_t size = (n + chunks - 1) / chunks;
+  std::vector<std::thread> workers;
+  for (std::int64_t c = 1; c < chunks; ++c)
+  {
+    const std::int64_t begin = c * size;
+    const std::int64_t end = std::min(n, begin + size);
+    if (begin < end)
+    {
+      workers.emplace_back([&body, begin, end]() { body(begin, end); });
+    }
+  }
+  body(std::int64_t(0), std::min(n, size));
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+}
+
+} // namespace fcr
