@@ -46,7 +46,8 @@
  * become their own tree (a forest).
  *
  * @warning Vertex and line cells are dropped (with a warning saying how many). Points with
- * NaN or infinite coordinates are refused. The build takes memory of about 400 bytes per face.
+ * NaN or infinite coordinates are refused. The build peaks at about 1.1 KiB of memory per face
+ * (3.2 GB for 3M faces) and uses all cores for its per-face work.
  *
  * @sa
  * Andrew J. Willmott, Paul S. Heckbert, Michael Garland, "Face Cluster Radiosity",

@@ -20,8 +20,8 @@ struct FaceClusterBuildReport
   Index Merges = 0;
   Index Roots = 0;
   Index ZeroAreaFaces = 0;
-  Index CandidatesPriced = 0; ///< merge costs evaluated (heap pushes)
-  Index StaleCandidates = 0;  ///< heap entries popped after an end had merged
+  Index CandidatesPriced = 0; ///< merge costs evaluated
+  Index StaleCandidates = 0;  ///< cheapest merges popped after the partner had merged elsewhere
   double DualGraphSeconds = 0.0;
   double LeafSeconds = 0.0; ///< moments, boxes and first prices of the faces
   double ContractionSeconds = 0.0;
