@@ -275,6 +275,19 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     }
   }, threads);
   report.CandidatesPriced += static_cast<Index>(graph.Edges.size());
+  {
+    // One allocation per list: count the degrees first (growing by push_back took three).
+    LargeVector<std::int32_t> degree(k, 0);
+    for (const DualEdge& e : graph.Edges)
+    {
+      ++degree[e.FaceA];
+      ++degree[e.FaceB];
+    }
+    for (Index f = 0; f < k; ++f)
+    {
+      adjacency[f].reserve(degree[f]);
+    }
+  }
   for (std::size_t i = 0; i < graph.Edges.size(); ++i)
   {
     const DualEdge& e = graph.Edges[i];
