@@ -6,6 +6,7 @@ add_executable(fcrCoreTests
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx
   Core/TestDualGraph.cxx
+  Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
   Core/TestOrientedBox.cxx)

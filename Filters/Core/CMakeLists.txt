@@ -4,11 +4,13 @@ add_library(fcrCore STATIC
   ClusterCostTerms.cxx
   ClusterMoments.cxx
   DualGraph.cxx
+  EmbreeRayCaster.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
   OrientedBox.cxx
   TriangleMesh.cxx)
 target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
-target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore Threads::Threads)
+find_package(embree 3 REQUIRED)
+target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore embree Threads::Threads)
 set_target_properties(fcrCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

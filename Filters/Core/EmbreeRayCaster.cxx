@@ -1,0 +1,96 @@
+#include "EmbreeRayCaster.h"
+
+#include <embree3/rtcore.h>
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace fcr
+{
+
+struct EmbreeRayCaster::Scene
+{
+  RTCDevice Device = nullptr;
+  RTCScene Handle = nullptr;
+};
+
+EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_unique<Scene>())
+{
+  this->Impl->Device = rtcNewDevice(nullptr);
+  if (!this->Impl->Device)
+  {
+    throw std::runtime_error("Embree could not create a device (error " +
+      std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
+  }
+  this->Impl->Handle = rtcNewScene(this->Impl->Device);
+  RTCGeometry geometry = rtcNewGeometry(this->Impl->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.Points.size()));
+  for (std::size_t i = 0; i < mesh.Points.size(); ++i)
+  {
+    for (int axis = 0; axis < 3; ++axis)
+    {
+      vertices[3 * i + axis] = static_cast<float>(mesh.Points[i][axis]);
+    }
+  }
+  std::size_t kept = 0;
+  for (Index f = 0; f < mesh.FaceCount(); ++f)
+  {
+    kept += mesh.Area(f) > 0.0 ? 1 : 0;
+  }
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kept));
+  std::size_t next = 0;
+  for (Index f = 0; f < mesh.FaceCount(); ++f)
+  {
+    if (mesh.Area(f) > 0.0)
+    {
+      for (int corner = 0; corner < 3; ++corner)
+      {
+        indices[3 * next + corner] = static_cast<unsigned>(mesh.Triangles[f][corner]);
+      }
+      ++next;
+    }
+  }
+  rtcCommitGeometry(geometry);
+  rtcAttachGeometry(this->Impl->Handle, geometry);
+  rtcReleaseGeometry(geometry);
+  rtcCommitScene(this->Impl->Handle);
+}
+
+EmbreeRayCaster::~EmbreeRayCaster()
+{
+  if (this->Impl->Handle)
+  {
+    rtcReleaseScene(this->Impl->Handle);
+  }
+  if (this->Impl->Device)
+  {
+    rtcReleaseDevice(this->Impl->Device);
+  }
+}
+
+bool EmbreeRayCaster::Occluded(const Vector3& from, const Vector3& to, double margin) const
+{
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRay ray;
+  ray.org_x = static_cast<float>(from.x());
+  ray.org_y = static_cast<float>(from.y());
+  ray.org_z = static_cast<float>(from.z());
+  // The direction is the whole segment, so t runs from 0 to 1 along it.
+  ray.dir_x = static_cast<float>(to.x() - from.x());
+  ray.dir_y = static_cast<float>(to.y() - from.y());
+  ray.dir_z = static_cast<float>(to.z() - from.z());
+  ray.tnear = static_cast<float>(margin);
+  ray.tfar = static_cast<float>(1.0 - margin);
+  ray.time = 0.0f;
+  ray.mask = std::numeric_limits<unsigned>::max();
+  ray.id = 0;
+  ray.flags = 0;
+  rtcOccluded1(this->Impl->Handle, &context, &ray);
+  return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+}
+
+} // namespace fcr

@@ -1,0 +1,29 @@
+#pragma once
+/// @file EmbreeRayCaster.h
+/// @brief RayCaster over Embree 3: one static triangle scene (single precision, as Embree
+/// stores it), occlusion rays with rtcOccluded1.
+
+#include "RayCaster.h"
+
+#include <memory>
+
+namespace fcr
+{
+
+class EmbreeRayCaster final : public RayCaster
+{
+public:
+  /// Builds the scene of `mesh`'s triangles (faces with zero area are left out).
+  explicit EmbreeRayCaster(const TriangleMesh& mesh);
+  ~EmbreeRayCaster() override;
+  EmbreeRayCaster(const EmbreeRayCaster&) = delete;
+  EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
+
+  bool Occluded(const Vector3& from, const Vector3& to, double margin = 1e-4) const override;
+
+private:
+  struct Scene;
+  std::unique_ptr<Scene> Impl;
+};
+
+} // namespace fcr
