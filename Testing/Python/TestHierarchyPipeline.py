@@ -175,5 +175,31 @@ class HierarchyPipeline(unittest.TestCase):
                          out.GetFieldData().GetArray("FaceClusterHierarchyTopology").GetComponent(100, 0))
 
 
+class ProgressAndAbort(unittest.TestCase):
+    def test_progress_rises_to_one(self):
+        from vtkmodules.vtkCommonCore import vtkCommand
+        f = vtkFaceClusterHierarchy()
+        f.SetInputData(meshes.grid(120))  # 28,800 faces: progress every 16,384 merges
+        seen = []
+        f.AddObserver(vtkCommand.ProgressEvent, lambda caller, event: seen.append(caller.GetProgress()))
+        f.Update()
+        self.assertGreaterEqual(len(seen), 3)
+        self.assertEqual(seen, sorted(seen))
+        self.assertEqual(seen[-1], 1.0)
+        self.assertTrue(any(0.0 < p < 1.0 for p in seen))
+
+    def test_abort_is_honoured(self):
+        from vtkmodules.vtkCommonCore import vtkCommand
+        f = vtkFaceClusterHierarchy()
+        f.SetInputData(meshes.grid(120))
+        f.AddObserver(vtkCommand.ProgressEvent, lambda caller, event: caller.SetAbortExecute(1))
+        messages = MessageCollector(f)
+        with meshes.quiet_pipeline():
+            f.Update()
+        self.assertEqual(messages.errors, [])
+        self.assertTrue(any("aborted" in w for w in messages.warnings), messages.warnings)
+        self.assertIsNone(f.GetOutput().GetFieldData().GetArray("FaceClusterHierarchyTopology"))
+
+
 if __name__ == "__main__":
     unittest.main()
