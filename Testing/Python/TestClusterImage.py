@@ -1,4 +1,4 @@
-"""Regression image: the bunny's face clusters at a 60-cluster cut, in random colours, compared
+"""Regression image: the bunny's face clusters at a 60-cluster cut, neighbours in different colours, compared
 with Testing/Data/Baseline/BunnyClusters.png by VTK's image comparison (vtkTesting).
 
 Needs an X server (ctest runs under xvfb-run). With --write-baseline PATH the picture is written
@@ -17,10 +17,10 @@ import meshes
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
 # vtkTesting's error (vtkImageDifference summed over the image, after its small-shift search) is
-# 0 for identical renderings. Measured here against the 60-cluster baseline: the 61-cut (one
-# cluster split in two, and the colours reshuffled) scores 1996, the 59-cut 2228, the 40-cut
-# 2968. VTK's own default threshold, 10, tolerates rasterisation noise and rejects any visible
-# change of the clustering.
+# 0 for identical renderings. Measured here against the 60-cluster baseline (colours from a
+# greedy colouring of the cluster adjacency, so similar cuts can share many colours): the
+# 61-cut scores 1308, the 59-cut 73, the 40-cut 33. VTK's own default threshold, 10, tolerates
+# rasterisation noise and rejects these changes of the clustering.
 THRESHOLD = 10.0
 
 
@@ -54,7 +54,7 @@ class ClusterImage(unittest.TestCase):
         with meshes.quiet_pipeline():
             passed, error = image_error(render_window(cluster_count=59), BASELINE)
         self.assertFalse(passed)
-        self.assertGreater(error, 50 * THRESHOLD)
+        self.assertGreater(error, 3 * THRESHOLD)
 
 
 if __name__ == "__main__":

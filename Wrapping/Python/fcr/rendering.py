@@ -8,8 +8,7 @@ from vtkmodules.vtkRenderingCore import (
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (registers the OpenGL render window)
 
 
-# Twenty well separated colours (after the "tab20" categorical palette); cluster ids are
-# already shuffled by the filter, so neighbours rarely share one.
+# Twenty well separated colours (after the "tab20" categorical palette).
 PALETTE = [
     (0.12, 0.47, 0.71), (0.68, 0.78, 0.91), (1.00, 0.50, 0.05), (1.00, 0.73, 0.47),
     (0.17, 0.63, 0.17), (0.60, 0.87, 0.54), (0.84, 0.15, 0.16), (1.00, 0.60, 0.59),
@@ -22,24 +21,62 @@ PALETTE = [
 def random_colours(count, seed=7):
     """A lookup table giving each integer 0..count-1 a colour of PALETTE, in a seeded random
     order per block of 20 so that consecutive ids differ too."""
-    table = vtkLookupTable()
-    count = max(count, 1)
-    table.SetNumberOfTableValues(count)
-    table.SetTableRange(0, max(count - 1, 1))
-    generator = random.Random(seed)
     order = []
-    while len(order) < count:
+    generator = random.Random(seed)
+    while len(order) < max(count, 1):
         block = list(range(len(PALETTE)))
         generator.shuffle(block)
         order.extend(block)
-    for i in range(count):
-        table.SetTableValue(i, *PALETTE[order[i]], 1.0)
+    return _table([PALETTE[order[i]] for i in range(max(count, 1))])
+
+
+def cluster_colours(mesh, array_name="FaceClusterId"):
+    """A lookup table for the cell array ``array_name`` in which clusters that share an edge of
+    the mesh never share a colour of PALETTE (greedy colouring of the cluster adjacency, most
+    connected clusters first; falls back to random colours past 20 neighbours)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import numpy
+
+    ids = vtk_to_numpy(mesh.GetCellData().GetArray(array_name)).astype(numpy.int64)
+    count = int(ids.max()) + 1 if len(ids) else 1
+    polys = mesh.GetPolys()
+    if polys.GetNumberOfCells() != mesh.GetNumberOfCells() or polys.IsHomogeneous() != 3:
+        return random_colours(count)
+    triangles = vtk_to_numpy(polys.GetConnectivityArray()).reshape(-1, 3).astype(numpy.int64)
+    # Every triangle edge as a sorted vertex pair, with its face's cluster.
+    edges = numpy.sort(numpy.concatenate(
+        [triangles[:, [0, 1]], triangles[:, [1, 2]], triangles[:, [2, 0]]]), axis=1)
+    owners = numpy.concatenate([ids, ids, ids])
+    order = numpy.lexsort((edges[:, 1], edges[:, 0]))
+    edges, owners = edges[order], owners[order]
+    same = numpy.all(edges[1:] == edges[:-1], axis=1)
+    pairs = numpy.stack([owners[1:][same], owners[:-1][same]], axis=1)
+    pairs = pairs[pairs[:, 0] != pairs[:, 1]]
+    neighbours = [set() for _ in range(count)]
+    for a, b in pairs.tolist():
+        neighbours[a].add(b)
+        neighbours[b].add(a)
+    colour = [-1] * count
+    generator = random.Random(7)
+    for cluster in sorted(range(count), key=lambda c: (-len(neighbours[c]), c)):
+        taken = {colour[n] for n in neighbours[cluster]}
+        free = [c for c in range(len(PALETTE)) if c not in taken]
+        colour[cluster] = generator.choice(free) if free else generator.randrange(len(PALETTE))
+    return _table([PALETTE[c] for c in colour])
+
+
+def _table(colours):
+    table = vtkLookupTable()
+    table.SetNumberOfTableValues(len(colours))
+    table.SetTableRange(0, max(len(colours) - 1, 1))
+    for i, rgb in enumerate(colours):
+        table.SetTableValue(i, *rgb, 1.0)
     return table
 
 
 def cluster_scene(mesh, array_name="FaceClusterId", size=(800, 800)):
-    """A render window showing ``mesh`` with every cluster of ``array_name`` in its own colour,
-    flat shaded, seen from the front and a little above."""
+    """A render window showing ``mesh`` with every cluster of ``array_name`` in a colour of its
+    own among its neighbours, flat shaded, seen from the front and a little above."""
     ids = mesh.GetCellData().GetArray(array_name)
     if ids is None:
         raise ValueError(f"the mesh has no cell array {array_name!r}")
@@ -48,7 +85,7 @@ def cluster_scene(mesh, array_name="FaceClusterId", size=(800, 800)):
     mapper.SetInputData(mesh)
     mapper.SetScalarModeToUseCellFieldData()
     mapper.SelectColorArray(array_name)
-    mapper.SetLookupTable(random_colours(count))
+    mapper.SetLookupTable(cluster_colours(mesh, array_name))
     mapper.SetScalarRange(0, max(count - 1, 1))
     mapper.ScalarVisibilityOn()
     actor = vtkActor()
