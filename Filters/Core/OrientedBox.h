@@ -26,8 +26,6 @@ struct OrientedBox
   /// True when p lies inside, allowing a tolerance (in length units) for rounding.
   bool Contains(const Vector3& p, double tolerance) const;
 
-  double Volume() const { return 8.0 * this->HalfExtents.prod(); }
-
   /// The interval [lo, hi] the box covers along a unit direction.
   void Project(const Vector3& direction, double& lo, double& hi) const;
 };
