@@ -10,7 +10,9 @@ add_executable(fcrCoreTests
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
-  Core/TestOrientedBox.cxx)
+  Core/TestOrientedBox.cxx
+  Core/TestPointTriangleFormFactor.cxx
+  Core/TestRadiositySolver.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
 

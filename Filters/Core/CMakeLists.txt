@@ -7,8 +7,13 @@ add_library(fcrCore STATIC
   EmbreeRayCaster.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
+  LinkEstimator.cxx
   OrientedBox.cxx
-  TriangleMesh.cxx)
+  PointTriangleFormFactor.cxx
+  RadiositySolver.cxx
+  TransportElements.cxx
+  TriangleMesh.cxx
+  VolumeClusterTree.cxx)
 target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)

@@ -3,7 +3,11 @@
 
 #include "TriangleMesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 namespace fcr::fixtures
 {
@@ -103,6 +107,106 @@ inline TriangleMesh BumpyTorus(int v)
       mesh.Triangles.push_back({ p00, p10, p11 });
       mesh.Triangles.push_back({ p00, p11, p01 });
     }
+  }
+  return mesh;
+}
+
+/// Reverses every face's orientation (so a closed surface faces inward).
+inline void Flip(TriangleMesh& mesh)
+{
+  for (Triangle& t : mesh.Triangles)
+  {
+    std::swap(t[1], t[2]);
+  }
+}
+
+/// A geodesic sphere: the icosahedron with every face split 4-way `subdivisions` times
+/// (20 * 4^s triangles), points pushed onto the sphere, normals outward.
+inline TriangleMesh IcoSphere(int subdivisions, double radius = 1.0)
+{
+  TriangleMesh mesh;
+  const double t = (1.0 + std::sqrt(5.0)) / 2.0;
+  const double corners[12][3] = { { -1, t, 0 }, { 1, t, 0 }, { -1, -t, 0 }, { 1, -t, 0 }, { 0, -1, t }, { 0, 1, t },
+    { 0, -1, -t }, { 0, 1, -t }, { t, 0, -1 }, { t, 0, 1 }, { -t, 0, -1 }, { -t, 0, 1 } };
+  for (const auto& c : corners)
+  {
+    mesh.Points.push_back(Vector3(c[0], c[1], c[2]).normalized());
+  }
+  mesh.Triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 },
+    { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 },
+    { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+  for (int s = 0; s < subdivisions; ++s)
+  {
+    std::map<std::pair<Index, Index>, Index> midpoints;
+    auto midpoint = [&](Index a, Index b) {
+      const auto key = std::minmax(a, b);
+      auto found = midpoints.find(key);
+      if (found != midpoints.end())
+      {
+        return found->second;
+      }
+      const Index id = static_cast<Index>(mesh.Points.size());
+      mesh.Points.push_back((mesh.Points[a] + mesh.Points[b]).normalized());
+      midpoints.emplace(key, id);
+      return id;
+    };
+    LargeVector<Triangle> finer;
+    for (const Triangle& f : mesh.Triangles)
+    {
+      const Index ab = midpoint(f[0], f[1]), bc = midpoint(f[1], f[2]), ca = midpoint(f[2], f[0]);
+      finer.push_back({ f[0], ab, ca });
+      finer.push_back({ ab, f[1], bc });
+      finer.push_back({ ca, bc, f[2] });
+      finer.push_back({ ab, bc, ca });
+    }
+    mesh.Triangles.swap(finer);
+  }
+  for (Vector3& p : mesh.Points)
+  {
+    p *= radius;
+  }
+  return mesh;
+}
+
+/// A flat disk of the given radius in the plane z = height, `rings` rings of triangles
+/// (6 r^2 triangles), normals +z (or -z when `down`).
+inline TriangleMesh Disk(double radius, int rings, double height = 0.0, bool down = false)
+{
+  TriangleMesh mesh;
+  mesh.Points.emplace_back(0.0, 0.0, height);
+  std::vector<Index> previous{ 0 };
+  for (int r = 1; r <= rings; ++r)
+  {
+    std::vector<Index> ring;
+    const int count = 6 * r;
+    for (int i = 0; i < count; ++i)
+    {
+      const double a = 2.0 * M_PI * i / count;
+      ring.push_back(static_cast<Index>(mesh.Points.size()));
+      mesh.Points.emplace_back(radius * r / rings * std::cos(a), radius * r / rings * std::sin(a), height);
+    }
+    // Walk both rings around the circle, always advancing the one that lags in angle.
+    const int inner = static_cast<int>(previous.size());
+    int i = 0, j = 0;
+    while (i < count || (inner > 1 && j < inner))
+    {
+      const double nextOuter = double(i + 1) / count, nextInner = inner > 1 ? double(j + 1) / inner : 2.0;
+      if (j >= inner || (i < count && nextOuter <= nextInner))
+      {
+        mesh.Triangles.push_back({ previous[j % inner], ring[i], ring[(i + 1) % count] });
+        ++i;
+      }
+      else
+      {
+        mesh.Triangles.push_back({ previous[j % inner], ring[i % count], previous[(j + 1) % inner] });
+        ++j;
+      }
+    }
+    previous = ring;
+  }
+  if (down)
+  {
+    Flip(mesh);
   }
   return mesh;
 }

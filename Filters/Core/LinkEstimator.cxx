@@ -1,0 +1,279 @@
+#include "LinkEstimator.h"
+
+#include "PointTriangleFormFactor.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace fcr
+{
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+std::uint64_t Mix(std::uint64_t x)
+{
+  x ^= x >> 33;
+  x *= 0xFF51AFD7ED558CCDull;
+  x ^= x >> 33;
+  x *= 0xC4CEB9FE1A85EC53ull;
+  x ^= x >> 33;
+  return x;
+}
+
+std::uint64_t Hash(std::uint64_t seed, Index a, Index b, std::uint64_t salt)
+{
+  return Mix(seed ^ Mix(static_cast<std::uint64_t>(a) * 0x9E3779B97F4A7C15ull ^
+                        Mix(static_cast<std::uint64_t>(b) + 0x632BE59BD9B4E019ull * (salt + 1))));
+}
+
+/// A fixed pairing of receiver and source samples, shuffled so that the two lattices do not
+/// line up.
+void Pairing(int count, std::uint64_t seed, std::array<int, LinkEstimator::MaximumSamples>& order)
+{
+  std::iota(order.begin(), order.begin() + count, 0);
+  for (int i = count - 1; i > 0; --i)
+  {
+    seed = Mix(seed + 0x9E3779B97F4A7C15ull);
+    const int j = static_cast<int>(seed % static_cast<std::uint64_t>(i + 1));
+    std::swap(order[i], order[j]);
+  }
+}
+
+} // namespace
+
+LinkEstimator::LinkEstimator(
+  const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode, std::uint64_t seed)
+  : Elements(elements)
+  , Rays(rays)
+  , Samples(std::clamp(samples, 1, MaximumSamples))
+  , Mode(mode)
+  , Seed(seed)
+{
+}
+
+LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
+{
+  const int n = this->Samples;
+  std::array<Vector3, MaximumSamples> x, nx, y, ny;
+  std::array<int, MaximumSamples> order;
+  this->Elements.Sample(receiver, n, Hash(this->Seed, receiver, source, 0), x.data(), nx.data());
+  this->Elements.Sample(source, n, Hash(this->Seed, receiver, source, 1), y.data(), ny.data());
+  Pairing(n, Hash(this->Seed, receiver, source, 2), order);
+
+  const TransportElement& r = this->Elements[receiver];
+  const TransportElement& s = this->Elements[source];
+  LinkEstimate estimate;
+  estimate.Link.Source = source;
+  if (r.Area <= 0.0 || s.Area <= 0.0)
+  {
+    estimate.Empty = true;
+    return estimate;
+  }
+  const Vector3 meanNormalR = r.NormalSum / r.Area, meanNormalS = s.NormalSum / s.Area;
+
+  // Where one end is flat (a face or sub-face), integrate over it exactly per sample point of
+  // the other end (the kernel is symmetric, so either end may be the flat one): bounded where
+  // surfaces meet, and free of the point-to-point estimate's heavy tail there.
+  const bool flatSource = !s.IsCluster(), flatReceiver = !flatSource && !r.IsCluster();
+  std::array<Vector3, 3> flat;
+  Vector3 flatNormal = Vector3::Zero();
+  double flatArea = 0.0;
+  if (flatSource || flatReceiver)
+  {
+    const Index e = flatSource ? source : receiver;
+    flat = this->Elements.Corners(e);
+    flatNormal = this->Elements[e].Side * this->Elements.FaceNormals[this->Elements[e].Node];
+    flatArea = this->Elements[e].Area;
+  }
+
+  std::array<double, MaximumSamples> kernels;
+  double sum = 0.0;
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
+  int facing = 0, visible = 0;
+  Vector3 directionSum = Vector3::Zero();
+  for (int k = 0; k < n; ++k)
+  {
+    const Vector3& p = x[k];
+    const Vector3& q = y[order[k]];
+    const Vector3 d = q - p;
+    const double r2 = d.squaredNorm();
+    if (r2 > 0.0)
+    {
+      directionSum += d / std::sqrt(r2);
+    }
+    double kernel = 0.0;
+    if (flatSource || flatReceiver)
+    {
+      // The point of the other end, and whether it lies in front of the flat one.
+      const Vector3& point = flatSource ? p : q;
+      const Vector3& normal = flatSource ? nx[k] : ny[order[k]];
+      if ((point - flat[0]).dot(flatNormal) > 0.0)
+      {
+        kernel = PointTriangleFormFactor(point, normal, flat[0], flat[1], flat[2]) / flatArea;
+      }
+    }
+    else if (r2 > 0.0)
+    {
+      const Vector3 w = d / std::sqrt(r2);
+      const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
+      kernel = cosR > 0.0 && cosS > 0.0 ? cosR * cosS / (Pi * r2) : 0.0;
+    }
+    if (kernel > 0.0)
+    {
+      ++facing;
+      ++estimate.Rays;
+      if (this->Rays.Occluded(p, q))
+      {
+        kernel = 0.0;
+      }
+      else
+      {
+        ++visible;
+      }
+    }
+    kernels[k] = kernel;
+    sum += kernel;
+    lowest = std::min(lowest, kernel);
+    highest = std::max(highest, kernel);
+  }
+  if (visible == 0)
+  {
+    // Two flat elements are integrated exactly per point: nothing seen means nothing to see.
+    // Otherwise the samples may just have missed what the elements exchange (clusters that
+    // straddle each other's planes), so the link stays with no transfer and an error bounded
+    // by the form factor the elements' distance allows.
+    if (!r.IsCluster() && !s.IsCluster())
+    {
+      estimate.Empty = true;
+      return estimate;
+    }
+    const double gapDistance = std::max(0.0, (s.Centroid - r.Centroid).norm() - r.Radius - s.Radius);
+    const double bound = std::min(std::min(1.0, s.Area / r.Area), s.Area / (Pi * gapDistance * gapDistance));
+    estimate.Link.Visibility = 0.0f;
+    estimate.Link.ErrorFactor = static_cast<float>(r.Area * bound);
+    return estimate;
+  }
+  const double mean = sum / n;
+  const double visibility = static_cast<double>(visible) / facing;
+  const double formFactorLimit = std::min(1.0, s.Area / r.Area);
+  TransportLink& link = estimate.Link;
+  link.PartlyOccluded = visible < facing;
+
+  if (this->Mode == TransferMode::Scalar)
+  {
+    link.Transport = Vector3(std::min(s.Area * mean, formFactorLimit), 0.0, 0.0);
+    link.Visibility = 1.0f;
+    link.ErrorFactor = static_cast<float>(r.Area * s.Area * (highest - lowest));
+    return estimate;
+  }
+
+  Vector3 direction = s.Centroid - r.Centroid;
+  double distance = direction.norm();
+  if (!(distance > 0.0))
+  {
+    direction = directionSum;
+    distance = 0.0;
+  }
+  if (!(direction.norm() > 0.0))
+  {
+    direction = Vector3::UnitZ(); // coincident centroids and no direction sampled: any will do
+  }
+  direction.normalize();
+  const double facingProduct = meanNormalR.dot(direction) * -meanNormalS.dot(direction);
+  // The form factor is bounded as reciprocity asks (the receiver cannot take more than the
+  // source sends); where surfaces touch the sampled mean may exceed it.
+  const double kernel = std::min(mean, formFactorLimit / s.Area);
+  double scale2 = 0.0; // |m|^2
+  const double lengthR = meanNormalR.norm(), lengthS = meanNormalS.norm();
+  if (lengthR > 0.25 && lengthS > 0.25 && facingProduct > 0.1 * lengthR * lengthS)
+  {
+    // Calibrated: between the mean normals the vector delivers exactly the sampled mean, so
+    // the area-weighted mean over the receiver's faces is unbiased; max(n . E, 0) then shades
+    // each face by its own orientation.
+    scale2 = kernel / (visibility * facingProduct);
+  }
+  else if (distance > 0.0)
+  {
+    // The elements barely face each other on average (closed or folded clusters): the point
+    // form; the shading error below says how far it is from the samples.
+    scale2 = 1.0 / (Pi * distance * distance);
+  }
+  // No face, however turned, may receive more irradiance than the source's brightest
+  // radiosity: |P| <= A max(B), so |m|^2 A <= 1 (a flat source filling the hemisphere). Without
+  // it, a closed cluster lit on one side, linked at close range, multiplies light.
+  scale2 = std::min(scale2, 1.0 / (visibility * s.Area));
+  link.Transport = std::sqrt(scale2) * direction;
+  link.Visibility = static_cast<float>(visibility);
+  // What the vector delivers at each receiver sample, by that sample's own normal (as the
+  // post-processing will shade it), against the sampled kernel there: the shading error of
+  // the vector form over a curved or folded receiver. A cluster sums its links' vectors before
+  // any face clips them, so there a negative share (light from behind a face) cancels light
+  // from other links and counts as error; a flat receiver clips each link as it gathers.
+  const double sourceTerm = std::max(0.0, -meanNormalS.dot(link.Transport));
+  double shadingError = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double cosine = nx[k].dot(link.Transport);
+    const double predicted = visibility * (r.IsCluster() ? cosine : std::max(0.0, cosine)) * sourceTerm;
+    shadingError += std::abs(predicted - kernels[k]);
+  }
+  shadingError /= n;
+  link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError));
+  return estimate;
+}
+
+float LinkEstimator::SelfErrorFactor(Index element, std::int64_t& rays) const
+{
+  const TransportElement& e = this->Elements[element];
+  if (e.Area <= 0.0)
+  {
+    return 0.0f;
+  }
+  if (e.Kind == ElementKind::VolumeCluster || e.Kind == ElementKind::BothSides)
+  {
+    // Separate pieces: a few samples can easily miss the pairs that see each other (a lamp
+    // over a small object), so a volume cluster's self link is always refined.
+    return std::numeric_limits<float>::max();
+  }
+  // Twice the samples of a link: a folded cluster's self transfer hides in the pairs that
+  // cross the fold.
+  const int n = std::min(2 * this->Samples, MaximumSamples);
+  std::array<Vector3, MaximumSamples> x, nx, y, ny;
+  std::array<int, MaximumSamples> order;
+  this->Elements.Sample(element, n, Hash(this->Seed, element, element, 3), x.data(), nx.data());
+  this->Elements.Sample(element, n, Hash(this->Seed, element, element, 4), y.data(), ny.data());
+  Pairing(n, Hash(this->Seed, element, element, 5), order);
+  double sum = 0.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const Vector3 d = y[order[k]] - x[k];
+    const double r2 = d.squaredNorm();
+    if (!(r2 > 0.0))
+    {
+      continue;
+    }
+    const Vector3 w = d / std::sqrt(r2);
+    const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
+    if (cosR > 0.0 && cosS > 0.0)
+    {
+      ++rays;
+      if (!this->Rays.Occluded(x[k], y[order[k]]))
+      {
+        sum += cosR * cosS / (Pi * r2);
+      }
+    }
+  }
+  // The light a cluster sends to itself never exceeds what does not leave through its
+  // opening (exact for a spherical cap): F_self <= 1 - |S| / A. Near a fold the point pairs
+  // have a heavy tail; this keeps one unlucky pair from claiming more.
+  const double selfFormFactor = std::min(e.Area * sum / n, std::max(0.0, 1.0 - e.NormalSum.norm() / e.Area));
+  return static_cast<float>(e.Area * selfFormFactor);
+}
+
+} // namespace fcr

@@ -1,0 +1,56 @@
+#pragma once
+/// @file LinkEstimator.h
+/// @brief Estimates one link from sample point pairs (paper section 3.5): its transport vector,
+/// its fractional visibility from rays between the pairs, and how wrong it may be.
+
+#include "RadiositySettings.h"
+#include "RayCaster.h"
+#include "TransportElements.h"
+
+namespace fcr
+{
+
+struct LinkEstimate
+{
+  TransportLink Link;
+  /// No sample pair exchanges light (facing away or all occluded): the link can be dropped.
+  bool Empty = false;
+  std::int64_t Rays = 0;
+};
+
+class LinkEstimator
+{
+public:
+  static constexpr int MaximumSamples = 256;
+
+  LinkEstimator(const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode,
+    std::uint64_t seed);
+
+  /// Light arriving at `receiver` from `source` (two different elements), from sample pairs
+  /// (x on the receiver, y on the source). Where one end is flat, the kernel per sample point
+  /// of the other end is the exact point-to-triangle form factor over the flat end, divided by
+  /// its area (bounded however close the surfaces come); otherwise the point-to-point kernel
+  ///   K = max(0, n_x . w) max(0, -n_y . w) / (pi r^2), w the unit direction from x to y.
+  /// Rays between the pairs give the visibility. The transport vector points along the
+  /// centroids and is scaled so the vector transfer between the elements' mean normals equals
+  /// the pairs' mean kernel (the point form where the mean normals barely face each other);
+  /// its form factor never exceeds min(1, A_source / A_receiver), and no face may receive more
+  /// than the source's radiosity. The error factor, times the source's radiosity, is the
+  /// link's error in power (BFA):  A_r A_s (max K - min K + mean |vector prediction - K|),
+  /// where the vector's prediction at each receiver sample uses that sample's own normal.
+  LinkEstimate Estimate(Index receiver, Index source) const;
+
+  /// For a cluster's self link: A times its self form factor (sampled over pairs of its own
+  /// points, at most 1 - |S| / A), i.e. its error per unit radiosity if the self link were
+  /// left out. Volume clusters get the largest float: their self links are always refined.
+  float SelfErrorFactor(Index element, std::int64_t& rays) const;
+
+private:
+  const TransportElements& Elements;
+  const RayCaster& Rays;
+  const int Samples;
+  const TransferMode Mode;
+  const std::uint64_t Seed;
+};
+
+} // namespace fcr

@@ -1,0 +1,81 @@
+#pragma once
+/// @file RadiositySettings.h
+/// @brief What the solver is asked to do (settings) and what it reports back (statistics).
+
+#include <cstdint>
+
+namespace fcr
+{
+
+/// How a link carries light (paper section 3.2 against figure 7c).
+enum class TransferMode : int
+{
+  /// Irradiance and power vectors: a cluster's faces each take max(n . E, 0) from one vector,
+  /// so curved and folded clusters shade smoothly.
+  Vector = 0,
+  /// Scalar irradiance: every face of a cluster receives the same amount whatever its
+  /// orientation (faceting where clusters are coarse); for comparison only.
+  Scalar = 1
+};
+
+struct RadiositySettings
+{
+  /// Largest error a link may carry, as a fraction of the scene's emitted power. Smaller is
+  /// more accurate and slower.
+  double Epsilon = 1e-4;
+  /// Sample point pairs per link for its transport, visibility and error estimate.
+  int SamplesPerLink = 16;
+  /// Faces and sub-faces smaller than this fraction of the scene's total area are not split.
+  double MinimumAreaFraction = 1e-6;
+  /// Gather / push-pull sweeps at most (over all refinement passes).
+  int MaximumIterations = 200;
+  /// The inner iteration stops when the total power changes by less than this (relative).
+  double ConvergenceTolerance = 1e-5;
+  /// Partly occluded links are refined against this fraction of Epsilon (shadow boundaries).
+  double OccludedEpsilonFactor = 0.25;
+  /// Faces emit and reflect on both sides (each side its own element), not only on the side
+  /// their normal points to.
+  bool TwoSided = false;
+  TransferMode Mode = TransferMode::Vector;
+  /// 0: one thread per core. The result does not depend on it.
+  unsigned ThreadCount = 0;
+  /// Seeds the sample patterns; the same seed gives the same result bit for bit.
+  std::uint64_t Seed = 1999;
+};
+
+/// Counters and timings of one solve.
+struct RadiosityStatistics
+{
+  int Iterations = 0;        ///< gather / push-pull sweeps
+  int RefinementPasses = 0;  ///< times the links were re-examined
+  bool Converged = false;
+  bool Aborted = false;
+
+  std::int64_t ElementsCreated = 0; ///< all transport elements, by kind below
+  std::int64_t VolumeClusterElements = 0;
+  std::int64_t FaceClusterElements = 0;
+  std::int64_t FaceElements = 0;
+  std::int64_t SubFaceElements = 0;
+  std::int64_t LeafElements = 0; ///< elements the solution is evaluated on
+
+  std::int64_t LinksCreated = 0; ///< links estimated (including those later refined)
+  std::int64_t Links = 0;        ///< links in the final solution
+  std::int64_t SelfLinks = 0;    ///< self links still open at the end (transfer within a cluster)
+  std::int64_t RaysCast = 0;
+
+  std::int64_t HierarchyNodesTouched = 0; ///< face cluster tree nodes that became elements
+  std::int64_t HierarchyNodesPresent = 0; ///< nodes of the face cluster tree
+
+  double SetupSeconds = 0.0;       ///< ray-casting scene, per-face sums, volume clusters
+  double RefineSeconds = 0.0;      ///< link estimation (samples, rays) and splitting
+  double GatherSeconds = 0.0;
+  double PushPullSeconds = 0.0;
+  double PostProcessSeconds = 0.0; ///< per-face radiosity from the leaves' irradiance
+
+  double EmittedPower = 0.0;  ///< sum A e over faces (mean of the channels), W in scene units
+  double AbsorbedPower = 0.0; ///< sum A (1 - rho) H over faces (mean of the channels)
+  /// |absorbed - emitted| / emitted; near 0 for a closed scene.
+  double EnergyResidual = 0.0;
+};
+
+} // namespace fcr

@@ -1,0 +1,523 @@
+#include "RadiositySolver.h"
+
+#include "ParallelFor.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace fcr
+{
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// Radiosity per channel of a surface with reflectance rho and emission e under irradiance h.
+Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
+{
+  return rho.cwiseProduct(h) + e;
+}
+
+} // namespace
+
+RadiositySolver::RadiositySolver(const TriangleMesh& mesh, const FaceClusterTree& tree,
+  const SurfaceMaterials& materials, const RayCaster& rays, const RadiositySettings& settings)
+  : Mesh(mesh)
+  , Tree(tree)
+  , Materials(materials)
+  , Rays(rays)
+  , Settings(settings)
+{
+}
+
+RadiositySolver::~RadiositySolver() = default;
+
+double RadiositySolver::SourceRadiosity(Index e) const
+{
+  const TransportElement& element = (*this->Hierarchy)[e];
+  return element.Area > 0.0 ? element.ScalarPower.mean() / element.Area : 0.0;
+}
+
+void RadiositySolver::OpenWithEstimate(Index e)
+{
+  TransportElements& elements = *this->Hierarchy;
+  if (elements[e].ChildCount > 0)
+  {
+    return;
+  }
+  const int count = elements.Open(e);
+  const TransportElement& parent = elements[e];
+  // Until the next push-pull reaches them, new children carry the parent's irradiance, so that
+  // links from them are judged (and gathered) with light they really have.
+  Vector3 irradiance = Vector3::Zero();
+  if (parent.Area > 0.0)
+  {
+    const Vector3 reflected = (parent.ScalarPower / parent.Area - parent.Emission).cwiseMax(0.0);
+    for (int c = 0; c < 3; ++c)
+    {
+      irradiance[c] = parent.Reflectance[c] > 0.0 ? reflected[c] / parent.Reflectance[c] : 0.0;
+    }
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    TransportElement& child = elements[parent.FirstChild + i];
+    const Vector3 b = Reflect(child.Reflectance, irradiance, child.Emission);
+    child.ScalarPower = child.Area * b;
+    child.Power = child.NormalSum * b.transpose();
+  }
+  for (int i = 0; i < count; ++i)
+  {
+    switch (elements[parent.FirstChild + i].Kind)
+    {
+      case ElementKind::VolumeCluster: ++this->Stats.VolumeClusterElements; break;
+      case ElementKind::FaceCluster: ++this->Stats.FaceClusterElements; break;
+      case ElementKind::Face: ++this->Stats.FaceElements; break;
+      case ElementKind::SubFace: ++this->Stats.SubFaceElements; break;
+      case ElementKind::BothSides: break;
+    }
+  }
+}
+
+bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
+{
+  TransportElements& elements = *this->Hierarchy;
+  const double error = this->SourceRadiosity(link.Source) * link.ErrorFactor;
+  const double threshold = this->Threshold * (link.PartlyOccluded ? this->Settings.OccludedEpsilonFactor : 1.0);
+  const bool splitReceiver = elements.CanSplit(receiver), splitSource = elements.CanSplit(link.Source);
+  if (error <= threshold || (!splitReceiver && !splitSource))
+  {
+    elements[receiver].Links.push_back(link);
+    return false;
+  }
+  // Split the larger element; where it may not be split, the other.
+  if (splitReceiver && (!splitSource || elements[receiver].Area >= elements[link.Source].Area))
+  {
+    this->OpenWithEstimate(receiver);
+    const TransportElement& r = elements[receiver];
+    for (int i = 0; i < r.ChildCount; ++i)
+    {
+      next.push_back({ r.FirstChild + i, link.Source });
+    }
+  }
+  else
+  {
+    this->OpenWithEstimate(link.Source);
+    const TransportElement& s = elements[link.Source];
+    for (int i = 0; i < s.ChildCount; ++i)
+    {
+      next.push_back({ receiver, s.FirstChild + i });
+    }
+  }
+  return true;
+}
+
+bool RadiositySolver::DecideSelf(Index e, std::vector<Pending>& next)
+{
+  TransportElements& elements = *this->Hierarchy;
+  const double error = this->SourceRadiosity(e) * elements[e].SelfErrorFactor;
+  if (error <= this->Threshold)
+  {
+    elements[e].SelfLinkOpen = elements[e].SelfErrorFactor > 0.0f;
+    return false;
+  }
+  // Refining a self link links every pair of children, and each child cluster to itself;
+  // a face is flat and sends nothing to itself.
+  elements[e].SelfLinkOpen = false;
+  this->OpenWithEstimate(e);
+  const TransportElement& element = elements[e];
+  for (int a = 0; a < element.ChildCount; ++a)
+  {
+    for (int b = 0; b < element.ChildCount; ++b)
+    {
+      const Index ca = element.FirstChild + a, cb = element.FirstChild + b;
+      if (a != b || elements[ca].IsCluster())
+      {
+        next.push_back({ ca, cb });
+      }
+    }
+  }
+  return true;
+}
+
+std::int64_t RadiositySolver::Refine(const Progress& progress)
+{
+  TransportElements& elements = *this->Hierarchy;
+  std::int64_t splits = 0;
+  std::vector<Pending> next;
+  const Index existing = elements.Count();
+  for (Index e = 0; e < existing; ++e)
+  {
+    std::vector<TransportLink> links = std::move(elements[e].Links);
+    elements[e].Links.clear();
+    for (const TransportLink& link : links)
+    {
+      splits += this->Decide(e, link, next);
+    }
+    if (elements[e].SelfLinkOpen)
+    {
+      splits += this->DecideSelf(e, next);
+    }
+  }
+  // Breadth first: estimate a whole generation of new links in parallel (samples and rays are
+  // the cost), then decide them in order, so the result does not depend on the thread count.
+  std::vector<LinkEstimate> estimates;
+  std::vector<float> selfFactors;
+  std::vector<std::int64_t> selfRays;
+  while (!next.empty())
+  {
+    std::vector<Pending> current;
+    current.swap(next);
+    const std::int64_t count = static_cast<std::int64_t>(current.size());
+    estimates.assign(count, LinkEstimate());
+    selfFactors.assign(count, 0.0f);
+    selfRays.assign(count, 0);
+    ParallelFor(
+      count,
+      [&](std::int64_t begin, std::int64_t end) {
+        for (std::int64_t i = begin; i < end; ++i)
+        {
+          const Pending& p = current[i];
+          if (p.Receiver == p.Source)
+          {
+            selfFactors[i] = this->Estimator->SelfErrorFactor(p.Receiver, selfRays[i]);
+          }
+          else
+          {
+            estimates[i] = this->Estimator->Estimate(p.Receiver, p.Source);
+          }
+        }
+      },
+      this->Settings.ThreadCount, 64);
+    for (std::int64_t i = 0; i < count; ++i)
+    {
+      const Pending& p = current[i];
+      if (p.Receiver == p.Source)
+      {
+        this->Stats.RaysCast += selfRays[i];
+        elements[p.Receiver].SelfErrorFactor = selfFactors[i];
+        splits += this->DecideSelf(p.Receiver, next);
+      }
+      else
+      {
+        ++this->Stats.LinksCreated;
+        this->Stats.RaysCast += estimates[i].Rays;
+        if (!estimates[i].Empty)
+        {
+          splits += this->Decide(p.Receiver, estimates[i].Link, next);
+        }
+      }
+    }
+    if (progress && !progress(-1.0))
+    {
+      this->Stats.Aborted = true;
+      return splits;
+    }
+  }
+  return splits;
+}
+
+void RadiositySolver::Gather()
+{
+  TransportElements& elements = *this->Hierarchy;
+  const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  ParallelFor(
+    elements.Count(),
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t e = begin; e < end; ++e)
+      {
+        TransportElement& r = elements[e];
+        Eigen::Matrix3d gathered = Eigen::Matrix3d::Zero();
+        const bool flat = !r.IsCluster() && r.Area > 0.0;
+        const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
+        for (const TransportLink& link : r.Links)
+        {
+          const TransportElement& s = elements[link.Source];
+          if (scalar)
+          {
+            // Transport[0] is the form factor; row 0 carries the scalar irradiance.
+            if (s.Area > 0.0)
+            {
+              gathered.row(0) += (link.Transport[0] / s.Area) * s.ScalarPower.transpose();
+            }
+            continue;
+          }
+          const Vector3& m = link.Transport;
+          if (flat && normal.dot(m) <= 0.0)
+          {
+            continue; // the source lies behind this flat receiver
+          }
+          for (int c = 0; c < 3; ++c)
+          {
+            const double toward = -m.dot(s.Power.col(c));
+            if (toward > 0.0)
+            {
+              gathered.col(c) += (link.Visibility * toward) * m;
+            }
+          }
+        }
+        if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
+        {
+          // An open self link carries the light a curved cluster sends to itself as its
+          // sampled form factor F = SelfErrorFactor / A, along the cluster's normal and scaled
+          // so the mean over its faces receives F B.
+          const double selfFormFactor = r.SelfErrorFactor / r.Area;
+          const Vector3 radiosity = r.ScalarPower / r.Area;
+          const double meanNormalLength = r.NormalSum.norm() / r.Area;
+          if (scalar)
+          {
+            gathered.row(0) += selfFormFactor * radiosity.transpose();
+          }
+          else if (meanNormalLength > 0.05)
+          {
+            const Vector3 direction = r.NormalSum.normalized();
+            gathered += (selfFormFactor / meanNormalLength) * direction * radiosity.transpose();
+          }
+        }
+        r.Irradiance = gathered;
+      }
+    },
+    this->Settings.ThreadCount, 256);
+}
+
+void RadiositySolver::PushPull(Index e, const Eigen::Matrix3d& above)
+{
+  TransportElements& elements = *this->Hierarchy;
+  TransportElement& element = elements[e];
+  element.TotalIrradiance = element.Irradiance + above;
+  if (element.IsLeaf())
+  {
+    Vector3 h = Vector3::Zero();
+    if (this->Settings.Mode == TransferMode::Scalar)
+    {
+      h = element.TotalIrradiance.row(0).transpose();
+    }
+    else if (element.Area > 0.0)
+    {
+      const double length = element.NormalSum.norm();
+      if (length > 0.0)
+      {
+        h = (element.TotalIrradiance.transpose() * (element.NormalSum / length)).cwiseMax(0.0);
+      }
+    }
+    const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
+    element.Power = element.NormalSum * b.transpose();
+    element.ScalarPower = element.Area * b;
+    return;
+  }
+  Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
+  Vector3 scalarPower = Vector3::Zero();
+  const Eigen::Matrix3d total = element.TotalIrradiance;
+  for (int i = 0; i < element.ChildCount; ++i)
+  {
+    const Index child = element.FirstChild + i;
+    this->PushPull(child, total);
+    power += elements[child].Power;
+    scalarPower += elements[child].ScalarPower;
+  }
+  TransportElement& again = elements[e];
+  again.Power = power;
+  again.ScalarPower = scalarPower;
+}
+
+void RadiositySolver::PostProcess()
+{
+  const TransportElements& elements = *this->Hierarchy;
+  const Index k = this->Mesh.FaceCount();
+  const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  this->Radiosity.assign(k, Vector3::Zero());
+  this->Irradiance.assign(k, Vector3::Zero());
+  if (this->Settings.TwoSided)
+  {
+    this->RadiosityBack.assign(k, Vector3::Zero());
+    this->IrradianceBack.assign(k, Vector3::Zero());
+  }
+  auto irradianceAt = [&](const TransportElement& leaf, const Vector3& normal) -> Vector3 {
+    if (scalar)
+    {
+      return leaf.TotalIrradiance.row(0).transpose();
+    }
+    return (leaf.TotalIrradiance.transpose() * normal).cwiseMax(0.0);
+  };
+
+  std::vector<Index> leaves, subFaceLeaves;
+  for (Index e = 0; e < elements.Count(); ++e)
+  {
+    if (elements[e].IsLeaf())
+    {
+      (elements[e].Kind == ElementKind::SubFace ? subFaceLeaves : leaves).push_back(e);
+    }
+  }
+  this->Stats.LeafElements = static_cast<std::int64_t>(leaves.size() + subFaceLeaves.size());
+
+  // Clusters and faces: every input face below the leaf takes the leaf's irradiance vector
+  // (paper section 3.4). The leaves' face ranges are disjoint, so they run in parallel.
+  ParallelFor(
+    static_cast<std::int64_t>(leaves.size()),
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        const TransportElement& leaf = elements[leaves[i]];
+        LargeVector<Vector3>& b = leaf.Side > 0 ? this->Radiosity : this->RadiosityBack;
+        LargeVector<Vector3>& h = leaf.Side > 0 ? this->Irradiance : this->IrradianceBack;
+        for (Index s = leaf.Begin; s < leaf.End; ++s)
+        {
+          const Index f = elements.Volumes.SolverFaces[s];
+          h[f] = irradianceAt(leaf, leaf.Side * elements.FaceNormals[f]);
+          b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
+        }
+      }
+    },
+    this->Settings.ThreadCount, 64);
+  // Sub-faces: a face refined below its own level gets the area-weighted mean of its pieces.
+  for (const Index e : subFaceLeaves)
+  {
+    const TransportElement& leaf = elements[e];
+    const Index f = leaf.Node;
+    const double area = this->Mesh.Area(f);
+    if (!(area > 0.0))
+    {
+      continue;
+    }
+    const double weight = leaf.Area / area;
+    const Vector3 h = irradianceAt(leaf, leaf.Side * elements.FaceNormals[f]);
+    (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
+    (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] +=
+      weight * Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
+  }
+
+  double absorbed = 0.0;
+  for (Index f = 0; f < k; ++f)
+  {
+    const double area = this->Mesh.Area(f);
+    const Vector3 absorptance = Vector3::Ones() - this->Materials.Reflectance[f];
+    absorbed += area * absorptance.cwiseProduct(this->Irradiance[f]).mean();
+    if (this->Settings.TwoSided)
+    {
+      absorbed += area * absorptance.cwiseProduct(this->IrradianceBack[f]).mean();
+    }
+  }
+  this->Stats.AbsorbedPower = absorbed;
+  this->Stats.EnergyResidual =
+    this->Stats.EmittedPower > 0.0 ? std::abs(absorbed - this->Stats.EmittedPower) / this->Stats.EmittedPower : 0.0;
+}
+
+bool RadiositySolver::Solve(const Progress& progress)
+{
+  this->Stats = RadiosityStatistics();
+  const Index k = this->Mesh.FaceCount();
+  this->Stats.HierarchyNodesPresent = this->Tree.NodeCount();
+  if (k == 0 || this->Tree.Roots.empty())
+  {
+    this->Stats.Converged = true;
+    return true;
+  }
+  auto start = Clock::now();
+  double totalArea = 0.0, emitted = 0.0;
+  for (Index f = 0; f < k; ++f)
+  {
+    const double area = this->Mesh.Area(f);
+    totalArea += area;
+    emitted += area * this->Materials.Emission[f].mean();
+  }
+  const int sides = this->Settings.TwoSided ? 2 : 1;
+  this->Stats.EmittedPower = sides * emitted;
+  this->Threshold = this->Settings.Epsilon * this->Stats.EmittedPower;
+  this->Hierarchy = std::make_unique<TransportElements>(
+    this->Mesh, this->Tree, this->Materials, this->Settings.MinimumAreaFraction * totalArea, this->Settings.TwoSided);
+  this->Estimator = std::make_unique<LinkEstimator>(
+    *this->Hierarchy, this->Rays, this->Settings.SamplesPerLink, this->Settings.Mode, this->Settings.Seed);
+  TransportElements& elements = *this->Hierarchy;
+  switch (elements[TransportElements::Root].Kind)
+  {
+    case ElementKind::VolumeCluster: ++this->Stats.VolumeClusterElements; break;
+    case ElementKind::FaceCluster: ++this->Stats.FaceClusterElements; break;
+    case ElementKind::Face: ++this->Stats.FaceElements; break;
+    default: break;
+  }
+  this->PushPull(TransportElements::Root, Eigen::Matrix3d::Zero());
+  if (elements[TransportElements::Root].IsCluster())
+  {
+    elements[TransportElements::Root].SelfErrorFactor =
+      this->Estimator->SelfErrorFactor(TransportElements::Root, this->Stats.RaysCast);
+    elements[TransportElements::Root].SelfLinkOpen = true;
+  }
+  this->Stats.SetupSeconds = SecondsSince(start);
+
+  double reported = 0.0;
+  auto report = [&](double fraction) {
+    reported = std::max(reported, std::min(fraction, 0.95));
+    return !progress || progress(reported);
+  };
+  // Refine's own calls (-1) only ask whether to go on.
+  const Progress refineProgress = [&](double) { return !progress || progress(reported); };
+
+  // One gather per refinement pass: a link accepted while its source was still dark must be
+  // re-examined as soon as light reaches the source, before it carries much of it.
+  double total = elements[TransportElements::Root].ScalarPower.sum();
+  while (this->Stats.EmittedPower > 0.0 && this->Stats.Iterations < this->Settings.MaximumIterations)
+  {
+    start = Clock::now();
+    const std::int64_t splits = this->Refine(refineProgress);
+    this->Stats.RefineSeconds += SecondsSince(start);
+    ++this->Stats.RefinementPasses;
+    if (this->Stats.Aborted)
+    {
+      return false;
+    }
+    start = Clock::now();
+    this->Gather();
+    this->Stats.GatherSeconds += SecondsSince(start);
+    start = Clock::now();
+    this->PushPull(TransportElements::Root, Eigen::Matrix3d::Zero());
+    this->Stats.PushPullSeconds += SecondsSince(start);
+    ++this->Stats.Iterations;
+    const double updated = elements[TransportElements::Root].ScalarPower.sum();
+    const double change = std::abs(updated - total) / std::max(updated, 1e-300);
+    total = updated;
+    // Progress: the power converges geometrically; report how far the change has fallen
+    // towards the tolerance, on a log scale.
+    const double fallen = std::log(std::max(change, 1e-300)) / std::log(this->Settings.ConvergenceTolerance);
+    if (!report(std::clamp(fallen, 0.0, 1.0) * (splits == 0 ? 1.0 : 0.8)))
+    {
+      this->Stats.Aborted = true;
+      return false;
+    }
+    if (splits == 0 && change < this->Settings.ConvergenceTolerance)
+    {
+      this->Stats.Converged = true;
+      break;
+    }
+  }
+  if (this->Stats.EmittedPower <= 0.0)
+  {
+    this->Stats.Converged = true;
+  }
+
+  start = Clock::now();
+  this->PostProcess();
+  this->Stats.PostProcessSeconds = SecondsSince(start);
+  for (Index e = 0; e < elements.Count(); ++e)
+  {
+    this->Stats.Links += static_cast<std::int64_t>(elements[e].Links.size());
+    this->Stats.SelfLinks += elements[e].SelfLinkOpen ? 1 : 0;
+    if (elements[e].Side > 0 && (elements[e].Kind == ElementKind::FaceCluster || elements[e].Kind == ElementKind::Face))
+    {
+      ++this->Stats.HierarchyNodesTouched;
+    }
+  }
+  this->Stats.ElementsCreated = elements.Count();
+  if (progress)
+  {
+    progress(1.0);
+  }
+  return true;
+}
+
+} // namespace fcr

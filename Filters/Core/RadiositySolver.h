@@ -1,0 +1,78 @@
+#pragma once
+/// @file RadiositySolver.h
+/// @brief Face cluster radiosity (Willmott, Heckbert and Garland 1999, sections 3.3 to 3.6):
+/// hierarchical radiosity with irradiance and power vectors over the face cluster hierarchy.
+///
+///   push-pull(emission)
+///   repeat { refine(eps); repeat { gather; push-pull } until the power settles }
+///   until refinement changes no link
+///   post-process: each leaf's irradiance vector lights all its input faces
+///
+/// Gather: Delta E_i = sum_j v_ij m_ij max(0, -m_ij . P_j) per colour channel. Push-pull: E
+/// flows down unchanged, P is summed up; at a leaf P = S (rho max(S_hat . E, 0) + e). A face
+/// emits and reflects on the side its normal points to (both sides when TwoSided).
+
+#include "LinkEstimator.h"
+#include "RadiositySettings.h"
+#include "RayCaster.h"
+#include "TransportElements.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace fcr
+{
+
+class RadiositySolver
+{
+public:
+  /// Receives the fraction done in [0, 1]; returning false aborts the solve.
+  using Progress = std::function<bool(double)>;
+
+  /// All referenced objects must outlive the solver. The tree must belong to the mesh, the
+  /// ray caster must hold the mesh's triangles, and materials must have one entry per face.
+  RadiositySolver(const TriangleMesh& mesh, const FaceClusterTree& tree, const SurfaceMaterials& materials,
+    const RayCaster& rays, const RadiositySettings& settings);
+  ~RadiositySolver();
+
+  /// Returns false when aborted (the results are then left empty).
+  bool Solve(const Progress& progress = {});
+
+  /// Per input face, per colour channel: radiosity B (W per unit area) and irradiance H on the
+  /// side the normal points to; the Back arrays hold the other side when TwoSided.
+  LargeVector<Vector3> Radiosity, Irradiance, RadiosityBack, IrradianceBack;
+
+  const RadiosityStatistics& Statistics() const { return this->Stats; }
+  const TransportElements& Elements() const { return *this->Hierarchy; }
+
+private:
+  struct Pending
+  {
+    Index Receiver;
+    Index Source; ///< == Receiver for a self link
+  };
+
+  double SourceRadiosity(Index e) const;
+  /// Re-examines every link against the current radiosities; returns how many were split.
+  std::int64_t Refine(const Progress& progress);
+  /// Keeps, splits (adding the new pairs to `next`) or drops one estimated link.
+  bool Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next);
+  bool DecideSelf(Index element, std::vector<Pending>& next);
+  void OpenWithEstimate(Index e);
+  void Gather();
+  void PushPull(Index e, const Eigen::Matrix3d& above);
+  void PostProcess();
+
+  const TriangleMesh& Mesh;
+  const FaceClusterTree& Tree;
+  const SurfaceMaterials& Materials;
+  const RayCaster& Rays;
+  const RadiositySettings Settings;
+  std::unique_ptr<TransportElements> Hierarchy;
+  std::unique_ptr<LinkEstimator> Estimator;
+  RadiosityStatistics Stats;
+  double Threshold = 0.0; ///< eps times the emitted power
+};
+
+} // namespace fcr

@@ -1,0 +1,139 @@
+#pragma once
+/// @file TransportElements.h
+/// @brief The element hierarchy the solver links (paper section 3.3): volume clusters at the
+/// top, face clusters of the preprocessed hierarchy in the middle, the input faces, and
+/// regular 4-way sub-faces below them. Elements exist only once refinement opens their parent,
+/// so memory follows the lighting, not the polygon count.
+
+#include "FaceClusterTree.h"
+#include "VolumeClusterTree.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <deque>
+#include <vector>
+
+namespace fcr
+{
+
+enum class ElementKind : std::uint8_t
+{
+  VolumeCluster = 0,
+  FaceCluster = 1,
+  Face = 2,
+  SubFace = 3,
+  /// Only with two-sided faces: the root whose two children are the scene's front and back sides.
+  BothSides = 4
+};
+
+/// Light arriving at an element from one source element (paper section 3.2).
+struct TransportLink
+{
+  Index Source = -1;
+  /// m in Delta E = v m max(0, -m . P_source); in Scalar mode Transport[0] is the form factor.
+  Vector3 Transport = Vector3::Zero();
+  float Visibility = 0.0f;
+  /// The link's error per unit radiosity of its source (area^2 times kernel spread).
+  float ErrorFactor = 0.0f;
+  bool PartlyOccluded = false;
+};
+
+/// Per-face material, linear in each of the three colour channels.
+struct SurfaceMaterials
+{
+  LargeVector<Vector3> Reflectance; ///< each channel in [0, 1)
+  LargeVector<Vector3> Emission;    ///< radiant exitance, W per unit area
+};
+
+struct TransportElement
+{
+  ElementKind Kind = ElementKind::VolumeCluster;
+  std::int8_t Side = 1;    ///< -1: the back side of two-sided faces
+  std::uint16_t Level = 0; ///< depth below the root of the element hierarchy
+  /// A self link is open: light the element sends to itself still awaits refinement.
+  bool SelfLinkOpen = false;
+  float SelfErrorFactor = 0.0f;
+
+  Index Parent = -1;
+  Index FirstChild = -1; ///< children are FirstChild .. FirstChild + ChildCount - 1
+  int ChildCount = 0;
+  /// Volume node, face cluster tree node or face id (faces and sub-faces).
+  Index Node = -1;
+  /// Faces covered, as a range of the solver's face order (clusters and faces).
+  Index Begin = 0;
+  Index End = 0;
+  Index SubTriangle = -1; ///< sub-faces: index of their corners
+
+  double Area = 0.0;
+  Vector3 NormalSum = Vector3::Zero(); ///< S = sum A_k n_k (times Side)
+  Vector3 Centroid = Vector3::Zero();
+  double Radius = 0.0; ///< of a sphere around the centroid holding the element
+  Vector3 Reflectance = Vector3::Zero(); ///< area-weighted mean
+  Vector3 Emission = Vector3::Zero();    ///< area-weighted mean
+
+  /// Irradiance vectors (columns: colour channels) gathered over this element's own links.
+  Eigen::Matrix3d Irradiance = Eigen::Matrix3d::Zero();
+  /// Irradiance from this element's links and all its ancestors' (set by push-pull).
+  Eigen::Matrix3d TotalIrradiance = Eigen::Matrix3d::Zero();
+  /// Power vectors P (columns: colour channels), pulled up by summation.
+  Eigen::Matrix3d Power = Eigen::Matrix3d::Zero();
+  /// Scalar power sum A B per channel, for the error estimates.
+  Vector3 ScalarPower = Vector3::Zero();
+
+  std::vector<TransportLink> Links;
+
+  bool IsLeaf() const { return this->ChildCount == 0; }
+  bool IsCluster() const { return this->Kind != ElementKind::Face && this->Kind != ElementKind::SubFace; }
+};
+
+class TransportElements
+{
+public:
+  /// `minimumArea`: faces and sub-faces no larger are not split. All referenced objects must
+  /// outlive this one.
+  TransportElements(const TriangleMesh& mesh, const FaceClusterTree& tree, const SurfaceMaterials& materials,
+    double minimumArea, bool twoSided);
+
+  Index Count() const { return static_cast<Index>(this->Elements.size()); }
+  TransportElement& operator[](Index e) { return this->Elements[e]; }
+  const TransportElement& operator[](Index e) const { return this->Elements[e]; }
+  static constexpr Index Root = 0;
+
+  bool CanSplit(Index e) const;
+  /// Creates the element's children if they do not exist yet; returns how many it has.
+  int Open(Index e);
+
+  /// `count` points on the element, distributed by area (stratified, scrambled by `seed`), with
+  /// the normal of the face each lies on (times the element's side).
+  void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals) const;
+
+  /// The corners of a face or sub-face element.
+  std::array<Vector3, 3> Corners(Index e) const;
+
+  const TriangleMesh& Mesh;
+  const FaceClusterTree& Tree;
+  const SurfaceMaterials& Materials;
+  const VolumeClusterTree Volumes;
+  const double MinimumArea;
+  /// Unit normal of each input face (zero for degenerate faces).
+  LargeVector<Vector3> FaceNormals;
+  /// CumulativeArea[s] is the area of the faces before solver position s.
+  LargeVector<double> CumulativeArea;
+
+private:
+  Index AddFromVolumeChild(const VolumeClusterTree::Child& child, Index parent, int side);
+  Index AddFromTreeNode(Index node, Index begin, Index end, Index parent, int side);
+  Index AddSubFace(Index face, const std::array<Vector3, 3>& corners, Index parent, int side);
+  void SetMaterialsFromRange(TransportElement& element) const;
+  Index Append(TransportElement&& element, Index parent);
+
+  std::deque<TransportElement> Elements;
+  std::deque<std::array<Vector3, 3>> SubTriangles;
+  /// Per solver position: running sums of A rho and A e.
+  LargeVector<Vector3> CumulativeReflectedArea;
+  LargeVector<Vector3> CumulativeEmittingArea;
+};
+
+} // namespace fcr

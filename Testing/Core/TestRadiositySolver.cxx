@@ -1,0 +1,311 @@
+// The solver against answers nobody has to trust (../shared/DESIGN.md): the closed furnace,
+// the sphere property, direct light under a coaxial disk, and energy balance; plus the
+// behaviour users rely on (determinism, abort, progress, two sides, scalar transfer).
+#include "AnalyticFormFactors.h"
+#include "MeshFixtures.h"
+#include "SolverFixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace fcr;
+using namespace fcr::fixtures;
+
+namespace
+{
+
+RadiositySettings WithEpsilon(double epsilon)
+{
+  RadiositySettings settings;
+  settings.Epsilon = epsilon;
+  return settings;
+}
+
+TriangleMesh InwardSphere(int subdivisions)
+{
+  TriangleMesh mesh = IcoSphere(subdivisions);
+  Flip(mesh);
+  return mesh;
+}
+
+/// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
+/// that casts shadows: a closed scene with corners, contact-free occlusion and colour.
+SolvedScene Room(int n)
+{
+  TriangleMesh room = Cube(n);
+  Flip(room);
+  const Index walls = room.FaceCount();
+  TriangleMesh box = Cube(2);
+  for (Vector3& p : box.Points)
+  {
+    p = Vector3(0.35, 0.35, 0.3) + 0.3 * p;
+  }
+  Append(room, box, Vector3::Zero());
+  SolvedScene scene(std::move(room), Vector3(0.7, 0.5, 0.3));
+  for (Index f = 0; f < walls; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f);
+    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
+    {
+      scene.Materials.Emission[f] = Vector3(10.0, 9.0, 8.0);
+    }
+    if (c.x() < 1e-3)
+    {
+      scene.Materials.Reflectance[f] = Vector3(0.8, 0.1, 0.1); // a red wall
+    }
+  }
+  return scene;
+}
+
+} // namespace
+
+TEST(RadiositySolver, ClosedFurnaceIsUniformEverywhere)
+{
+  // Uniform emission e and reflectance rho inside a closed surface: B = e / (1 - rho).
+  SolvedScene scene(InwardSphere(3), Vector3::Constant(0.5), Vector3::Constant(1.0));
+  const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-6));
+  double worst = 0.0;
+  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      worst = std::max(worst, std::abs(solver.Radiosity[f][c] / 2.0 - 1.0));
+    }
+  }
+  EXPECT_LT(worst, 0.005) << "worst relative error of a face";
+  EXPECT_LT(solver.Statistics().EnergyResidual, 0.005);
+  EXPECT_TRUE(solver.Statistics().Converged);
+}
+
+TEST(RadiositySolver, SpherePropertyWithAnEmittingCap)
+{
+  // Inside a sphere every pair of points exchanges light with kernel 1 / (4 pi R^2), so for
+  // uniform rho and any emission E(x): B(x) = E(x) + rho mean(E) / (1 - rho). One mesh,
+  // lit only through self links of its own clusters.
+  SolvedScene scene(InwardSphere(6), Vector3::Constant(0.5));
+  ASSERT_GE(scene.Mesh.FaceCount(), 80000);
+  double area = 0.0, emitted = 0.0;
+  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
+  {
+    const bool cap = scene.FaceCentroid(f).z() > 0.8;
+    scene.Materials.Emission[f] = Vector3::Constant(cap ? 10.0 : 0.0);
+    area += scene.Mesh.Area(f);
+    emitted += scene.Mesh.Area(f) * (cap ? 10.0 : 0.0);
+  }
+  const double reflected = 0.5 * (emitted / area) / (1.0 - 0.5);
+  const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-6));
+  double meanError = 0.0;
+  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
+  {
+    const double expected = scene.Materials.Emission[f][0] + reflected;
+    meanError += std::abs(solver.Radiosity[f][0] / expected - 1.0);
+  }
+  meanError /= scene.Mesh.FaceCount();
+  EXPECT_LT(meanError, 0.02) << "per-face mean relative error";
+  EXPECT_LT(solver.Statistics().EnergyResidual, 0.005);
+  EXPECT_EQ(solver.Elements()[TransportElements::Root].Kind, ElementKind::FaceCluster) << "one piece, no volume cluster";
+  EXPECT_GT(solver.Statistics().SelfLinks, 0);
+  // Model no more than the scene needs: a small part of the 160k-node hierarchy is opened.
+  EXPECT_LT(solver.Statistics().HierarchyNodesTouched, solver.Statistics().HierarchyNodesPresent / 10);
+}
+
+TEST(RadiositySolver, DirectLightUnderACoaxialDisk)
+{
+  // A lamp disk of radius R facing down at height h over a small receiver (the only surface
+  // that reflects): irradiance M R^2 / (R^2 + h^2).
+  for (const double h : { 0.5, 1.0, 2.0 })
+  {
+    TriangleMesh mesh = Disk(1.0, 24, h, true);
+    // The polygon's area, as the disk radius the formula should see.
+    double lampArea = 0.0;
+    for (Index f = 0; f < mesh.FaceCount(); ++f)
+    {
+      lampArea += mesh.Area(f);
+    }
+    const Index lampFaces = mesh.FaceCount();
+    Append(mesh, Grid(4, 0.02), Vector3(-0.01, -0.01, 0.0));
+    SolvedScene scene(std::move(mesh), Vector3::Zero());
+    for (Index f = 0; f < lampFaces; ++f)
+    {
+      scene.Materials.Emission[f] = Vector3(2.0, 1.0, 0.5);
+    }
+    for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
+    {
+      scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
+    }
+    const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-5));
+    const double formFactor = analytic::PointToCoaxialDisk(std::sqrt(lampArea / M_PI), h);
+    for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double expected = scene.Materials.Emission[0][c] * formFactor;
+        EXPECT_NEAR(solver.Irradiance[f][c] / expected, 1.0, 0.01) << "h = " << h << " face " << f;
+        EXPECT_NEAR(solver.Radiosity[f][c], 0.5 * solver.Irradiance[f][c], 1e-12);
+      }
+    }
+  }
+}
+
+TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
+{
+  SolvedScene scene = Room(8);
+  const RadiositySolver& solver = scene.Solve(WithEpsilon(3e-6));
+  const RadiosityStatistics& stats = solver.Statistics();
+  EXPECT_GT(stats.EmittedPower, 0.0);
+  EXPECT_LT(stats.EnergyResidual, 0.005) << "absorbed " << stats.AbsorbedPower << " emitted " << stats.EmittedPower;
+  EXPECT_TRUE(stats.Converged);
+  // Colour bleeding: the floor next to the red wall is redder than the floor next to the
+  // opposite wall.
+  auto floorRedness = [&](double x) {
+    double red = 0.0, blue = 0.0;
+    for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
+    {
+      const Vector3 c = scene.FaceCentroid(f);
+      if (c.z() < 1e-3 && std::abs(c.x() - x) < 0.1)
+      {
+        red += solver.Radiosity[f][0];
+        blue += solver.Radiosity[f][2];
+      }
+    }
+    return red / blue;
+  };
+  EXPECT_GT(floorRedness(0.05), 1.1 * floorRedness(0.95));
+}
+
+TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
+{
+  SolvedScene scene = Room(6);
+  RadiositySettings settings = WithEpsilon(1e-4);
+  settings.ThreadCount = 1;
+  const LargeVector<Vector3> one = scene.Solve(settings).Radiosity;
+  settings.ThreadCount = 2;
+  const LargeVector<Vector3> two = scene.Solve(settings).Radiosity;
+  settings.ThreadCount = 3;
+  const LargeVector<Vector3> three = scene.Solve(settings).Radiosity;
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t f = 0; f < one.size(); ++f)
+  {
+    ASSERT_EQ(one[f], two[f]) << "face " << f;
+    ASSERT_EQ(one[f], three[f]) << "face " << f;
+  }
+}
+
+TEST(RadiositySolver, SolveCostFollowsTheLightingNotThePolygonCount)
+{
+  // The same room at 16x the faces opens about as many elements and links.
+  SolvedScene coarse = Room(8), fine = Room(32);
+  const RadiosityStatistics a = coarse.Solve(WithEpsilon(1e-4)).Statistics();
+  const RadiosityStatistics b = fine.Solve(WithEpsilon(1e-4)).Statistics();
+  EXPECT_LT(b.Links, 2 * a.Links) << a.Links << " links at " << coarse.Mesh.FaceCount() << " faces";
+  EXPECT_LT(b.HierarchyNodesTouched, b.HierarchyNodesPresent / 4);
+}
+
+TEST(RadiositySolver, VectorTransferShadesCurvedClustersScalarTransferFacetsThem)
+{
+  // An outward sphere under a distant bright plane: the exact irradiance follows the cosine
+  // to the light. Coarse links over curved clusters keep that shading in vector mode and
+  // lose it in scalar mode (the paper's figure 7c).
+  TriangleMesh mesh = IcoSphere(4, 0.2);
+  const Index sphereFaces = mesh.FaceCount();
+  Append(mesh, Grid(8, 40.0, 0.0), Vector3(-20.0, -20.0, 30.0));
+  SolvedScene scene(std::move(mesh), Vector3::Constant(0.5));
+  Flip(scene.Mesh); // face the lamp down ...
+  for (Index f = 0; f < sphereFaces; ++f)
+  {
+    std::swap(scene.Mesh.Triangles[f][1], scene.Mesh.Triangles[f][2]); // ... and the sphere out
+  }
+  scene = SolvedScene(scene.Mesh, Vector3::Constant(0.5));
+  for (Index f = sphereFaces; f < scene.Mesh.FaceCount(); ++f)
+  {
+    scene.Materials.Emission[f] = Vector3::Constant(1.0);
+  }
+  auto error = [&](TransferMode mode) {
+    RadiositySettings settings = WithEpsilon(1e-5);
+    settings.Mode = mode;
+    const RadiositySolver& solver = scene.Solve(settings);
+    double sum = 0.0, weight = 0.0;
+    for (Index f = 0; f < sphereFaces; ++f)
+    {
+      const Vector3 n = scene.Mesh.DoubleAreaNormal(f).normalized();
+      const double expected = std::max(0.0, n.z()) * analytic::PointToCoaxialDisk(std::sqrt(1600.0 / M_PI), 30.0);
+      sum += scene.Mesh.Area(f) * std::abs(solver.Irradiance[f][0] - expected);
+      weight += scene.Mesh.Area(f) * expected;
+    }
+    return sum / weight;
+  };
+  const double vector = error(TransferMode::Vector), scalar = error(TransferMode::Scalar);
+  EXPECT_LT(vector, 0.05);
+  EXPECT_GT(scalar, 2.0 * vector);
+}
+
+TEST(RadiositySolver, TwoSidedFacesReceiveOnBothSides)
+{
+  // A small two-sided plate between a lamp above (M = 2) and a lamp below (M = 1).
+  TriangleMesh mesh = Disk(1.0, 16, 1.0, true);
+  const Index top = mesh.FaceCount();
+  Append(mesh, Disk(1.0, 16, -1.0, false), Vector3::Zero());
+  const Index bottom = mesh.FaceCount();
+  Append(mesh, Grid(2, 0.02), Vector3(-0.01, -0.01, 0.0));
+  SolvedScene scene(std::move(mesh), Vector3::Zero());
+  for (Index f = 0; f < bottom; ++f)
+  {
+    scene.Materials.Emission[f] = Vector3::Constant(f < top ? 2.0 : 1.0);
+  }
+  for (Index f = bottom; f < scene.Mesh.FaceCount(); ++f)
+  {
+    scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
+  }
+  RadiositySettings settings = WithEpsilon(1e-6);
+  settings.TwoSided = true;
+  const RadiositySolver& solver = scene.Solve(settings);
+  ASSERT_EQ(solver.IrradianceBack.size(), solver.Irradiance.size());
+  double lampArea = 0.0;
+  for (Index f = 0; f < top; ++f)
+  {
+    lampArea += scene.Mesh.Area(f);
+  }
+  const double formFactor = analytic::PointToCoaxialDisk(std::sqrt(lampArea / M_PI), 1.0);
+  for (Index f = bottom; f < scene.Mesh.FaceCount(); ++f)
+  {
+    EXPECT_NEAR(solver.Irradiance[f][0] / (2.0 * formFactor), 1.0, 0.02);
+    EXPECT_NEAR(solver.IrradianceBack[f][0] / (1.0 * formFactor), 1.0, 0.02);
+  }
+  // One-sided, the plate's back sees nothing and its front only the upper lamp.
+  settings.TwoSided = false;
+  const RadiositySolver& oneSided = scene.Solve(settings);
+  EXPECT_TRUE(oneSided.IrradianceBack.empty());
+  EXPECT_NEAR(oneSided.Irradiance[bottom][0] / (2.0 * formFactor), 1.0, 0.02);
+}
+
+TEST(RadiositySolver, NoEmitterGivesZeroAndConverges)
+{
+  SolvedScene scene(InwardSphere(2), Vector3::Constant(0.5));
+  const RadiositySolver& solver = scene.Solve();
+  EXPECT_TRUE(solver.Statistics().Converged);
+  for (const Vector3& b : solver.Radiosity)
+  {
+    EXPECT_EQ(b, Vector3::Zero());
+  }
+}
+
+TEST(RadiositySolver, ProgressRisesToOneAndAbortStops)
+{
+  SolvedScene scene = Room(6);
+  std::vector<double> seen;
+  RadiositySolver solver(scene.Mesh, scene.Tree, scene.Materials, *scene.Rays, WithEpsilon(1e-4));
+  EXPECT_TRUE(solver.Solve([&](double p) {
+    seen.push_back(p);
+    return true;
+  }));
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_EQ(seen.back(), 1.0);
+
+  int calls = 0;
+  RadiositySolver aborted(scene.Mesh, scene.Tree, scene.Materials, *scene.Rays, WithEpsilon(1e-4));
+  EXPECT_FALSE(aborted.Solve([&](double) { return ++calls < 3; }));
+  EXPECT_TRUE(aborted.Statistics().Aborted);
+  EXPECT_TRUE(aborted.Radiosity.empty());
+}
