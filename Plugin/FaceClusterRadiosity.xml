@@ -101,5 +101,162 @@
         <ShowInMenu category="Radiosity"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="VectorRadiositySolve" class="vtkVectorRadiositySolve" label="Vector Radiosity Solve">
+      <Documentation
+        long_help="Solves for the diffuse interreflection (radiosity) of every face with face cluster radiosity."
+        short_help="Face cluster radiosity solve.">
+        Computes the radiosity of every face of a mesh prepared by Face Cluster Hierarchy, with the
+        hierarchical solver of Willmott, Heckbert and Garland (1999): light travels along links between
+        volume clusters, face clusters, faces and sub-faces, each link carrying an irradiance vector so
+        that the faces of a curved cluster shade by their own normals. Links whose error is above
+        Epsilon times the emitted power are refined. The input needs per-face reflectance (each channel
+        in [0, 1)) and emission (radiant exitance, W per unit area), 3 components or 1 for grey. The
+        first output is the input with the cell arrays Radiosity and Irradiance (and RadiosityBack,
+        IrradianceBack when two-sided) and the solve's statistics as field arrays RadiositySolve*; the
+        second, Transport Elements, shows the elements the solution ended on (colour by ElementKind,
+        ElementLevel or ElementLinks).
+      </Documentation>
+      <OutputPort index="0" name="Radiosity"/>
+      <OutputPort index="1" name="Transport Elements"/>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_cell_arrays" attribute_type="cell"/>
+        <Documentation>
+          The output of Face Cluster Hierarchy: a triangle mesh with the hierarchy in field data and the
+          cell arrays of reflectance and emission. A mesh without a hierarchy, or edited since it was
+          built, is refused.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ReflectanceArray" label="Reflectance" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;1;Reflectance"
+        default_values_delimiter=";" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The cell array of diffuse reflectance: 3 components (red, green, blue) or 1 (grey), each in
+          [0, 1). Values of 1 or more, below 0 or NaN are refused with the number of faces that have them.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="EmissionArray" label="Emission" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="1;0;0;1;Emission"
+        default_values_delimiter=";" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The cell array of emission, the radiant exitance of each face in W per unit area: 3 components
+          (red, green, blue) or 1 (grey), at least 0. Negative, NaN or infinite values are refused; when no
+          face emits the radiosity is zero (with a warning).
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1" default_values="1e-4">
+        <DoubleRangeDomain name="range" min="1e-12"/>
+        <Documentation>
+          Largest error a link may carry, as a fraction of the scene's emitted power. Smaller is more
+          accurate and slower: more links and finer elements.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SamplesPerLink" command="SetSamplesPerLink" number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="1" max="256"/>
+        <Documentation>
+          Sample point pairs per link for its transport, visibility (one ray each) and error estimate. More
+          samples find small occluders and shadow boundaries more reliably, at the cost of more rays.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TwoSided" command="SetTwoSided" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Faces emit and reflect on both sides, each side its own elements, and the output gains the cell
+          arrays RadiosityBack and IrradianceBack. Off: faces act only on the side their normal (right-hand
+          vertex order) points to.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TransferMode" command="SetTransferMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Vector"/>
+          <Entry value="1" text="Scalar"/>
+        </EnumerationDomain>
+        <Documentation>
+          How links carry light. Vector: irradiance and power vectors (the paper's method), so every face
+          of a curved cluster receives light by its own orientation. Scalar: all faces of a cluster receive
+          the same irradiance whatever their orientation, which looks faceted where clusters are coarse;
+          for comparison.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MinimumAreaFraction" command="SetMinimumAreaFraction" number_of_elements="1" default_values="1e-6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Faces and sub-faces no larger than this fraction of the scene's total area are not split. It
+          bounds refinement near contacts and corners, where the kernel grows without limit.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1"/>
+        <Documentation>
+          Gather and push-pull sweeps at most, over all refinement passes. A solve that reaches it stops
+          unconverged (the field array RadiositySolveConverged is then 0).
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ConvergenceTolerance" command="SetConvergenceTolerance" number_of_elements="1" default_values="1e-5" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          The iteration between refinements stops when the scene's total power changes by less than this
+          fraction from one sweep to the next.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="OccludedEpsilonFactor" command="SetOccludedEpsilonFactor" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Partly occluded links are refined against this fraction of Epsilon, so that shadow boundaries get
+          finer elements than open transport.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Threads for link estimation, gathering and post-processing; 0 uses one per core. The result is
+          the same for any number of threads.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1999" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Seed of the sample patterns on the elements. The same seed gives the same result bit for bit;
+          another seed shows how much the result depends on the sampling.
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Materials">
+        <Property name="ReflectanceArray"/>
+        <Property name="EmissionArray"/>
+        <Property name="TwoSided"/>
+      </PropertyGroup>
+      <PropertyGroup label="Accuracy">
+        <Property name="Epsilon"/>
+        <Property name="SamplesPerLink"/>
+        <Property name="TransferMode"/>
+        <Property name="MinimumAreaFraction"/>
+        <Property name="OccludedEpsilonFactor"/>
+      </PropertyGroup>
+      <PropertyGroup label="Iteration">
+        <Property name="MaximumIterations"/>
+        <Property name="ConvergenceTolerance"/>
+        <Property name="NumberOfThreads"/>
+        <Property name="Seed"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Radiosity"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

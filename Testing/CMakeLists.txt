@@ -21,21 +21,22 @@ set(fcr_python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
-foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestCommandLine TestClusterImage)
+foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestCommandLine
+    TestClusterImage)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties(Python.${test} PROPERTIES ENVIRONMENT "${fcr_python_env}" TIMEOUT 300)
 endforeach ()
 
-# ParaView: pvbatch loads the plugin and runs the proxy.
+# ParaView: pvbatch loads the plugin and runs the proxies (building its scene with Python/meshes.py).
 add_test(NAME ParaView.TestPluginProxy
   COMMAND ParaView::pvbatch --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestPluginProxy.py"
     "$<TARGET_FILE:FaceClusterRadiosity>" "${CMAKE_SOURCE_DIR}/Data/bunny.vtp")
 set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   TIMEOUT 300
-  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 

@@ -1,9 +1,12 @@
 """pvbatch TestPluginProxy.py PLUGIN.so bunny.vtp
 
 Loads the FaceClusterRadiosity plugin as ParaView does, runs FaceClusterHierarchy on the bunny
-and checks what a ParaView user sees: the proxy in the Radiosity category with documented
-properties, and the output's arrays."""
+and VectorRadiositySolve on a lit sphere, and checks what a ParaView user sees: the proxies in
+the Radiosity category with documented properties whose defaults are the C++ classes', and the
+outputs' arrays."""
+import os
 import sys
+import tempfile
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin, XMLPolyDataReader
@@ -34,29 +37,74 @@ check(topology is not None and topology.GetNumberOfTuples() == 2 * faces - 1,
 ids = data.GetCellData().GetArray("FaceClusterId")
 check(ids is not None and ids.GetRange() == (0.0, 39.0), f"FaceClusterId spans the 40 clusters, got {ids and ids.GetRange()}")
 
-# The panel: category, documentation on the proxy and on every property.
-prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", "FaceClusterHierarchy")
-hints = prototype.GetHints()
-menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
-check(menu is not None and menu.GetAttribute("category") == "Radiosity", "the proxy is in the Radiosity category")
-check(prototype.GetDocumentation().GetDescription() is not None, "the proxy has documentation")
-for name in ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "PlanarityWeight",
-             "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight", "CoverageWeight"):
-    prop = prototype.GetProperty(name)
-    check(prop is not None, f"property {name} exists")
-    if prop is not None:
-        doc = prop.GetDocumentation()
-        check(doc is not None and len(doc.GetDescription().strip()) > 40, f"property {name} is documented")
-# The panel's defaults are the C++ class's (the VTK Python package, built against the same VTK,
-# imports in pvbatch too).
-from fcr import vtkFaceClusterHierarchy  # noqa: E402
 
-fresh = vtkFaceClusterHierarchy()
-for name in ("PlanarityWeight", "OrientationWeight", "ShapeWeight", "BalanceWeight", "SizeWeight",
-             "CoverageWeight", "ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy"):
-    panel = prototype.GetProperty(name).GetElement(0)
-    check(abs(panel - float(getattr(fresh, "Get" + name)())) < 1e-12,
-          f"the panel's default {name} ({panel}) is the class's ({getattr(fresh, 'Get' + name)()})")
+def check_panel(proxy_name, fresh, properties):
+    """The panel: category, documentation on the proxy and on every property, and defaults equal
+    to those of `fresh`, a new instance of the C++ class (the VTK Python package, built against
+    the same VTK, imports in pvbatch too)."""
+    prototype = servermanager.ProxyManager().GetPrototypeProxy("filters", proxy_name)
+    hints = prototype.GetHints()
+    menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
+    check(menu is not None and menu.GetAttribute("category") == "Radiosity",
+          f"{proxy_name} is in the Radiosity category")
+    check(prototype.GetDocumentation().GetDescription() is not None, f"{proxy_name} has documentation")
+    for name in properties:
+        prop = prototype.GetProperty(name)
+        check(prop is not None, f"property {proxy_name}.{name} exists")
+        if prop is None:
+            continue
+        doc = prop.GetDocumentation()
+        check(doc is not None and len(doc.GetDescription().strip()) > 40, f"property {proxy_name}.{name} is documented")
+        if prop.IsA("vtkSMStringVectorProperty"):
+            continue  # array selections: checked below
+        panel = prop.GetElement(0)
+        cxx = float(getattr(fresh, "Get" + name)())
+        check(abs(panel - cxx) <= 1e-12 * abs(cxx), f"the panel's default {proxy_name}.{name} ({panel}) is the class's ({cxx})")
+    return prototype
+
+
+from fcr import vtkFaceClusterHierarchy, vtkVectorRadiositySolve  # noqa: E402
+
+check_panel("FaceClusterHierarchy", vtkFaceClusterHierarchy(),
+            ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "PlanarityWeight", "OrientationWeight",
+             "ShapeWeight", "BalanceWeight", "SizeWeight", "CoverageWeight"))
+
+# The solver: on a closed sphere of reflectance 0.5 and emission 1, B = 1 / (1 - 0.5) = 2.
+import meshes  # noqa: E402
+
+ADVANCED = ("MinimumAreaFraction", "MaximumIterations", "ConvergenceTolerance", "OccludedEpsilonFactor",
+            "NumberOfThreads", "Seed")
+solver_prototype = check_panel(
+    "VectorRadiositySolve", vtkVectorRadiositySolve(),
+    ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode") + ADVANCED)
+for name in ADVANCED:
+    check(solver_prototype.GetProperty(name).GetPanelVisibility() == "advanced", f"{name} is an advanced property")
+with tempfile.TemporaryDirectory() as tmp:
+    scene_file = meshes.write_vtp(meshes.lit_sphere(60), os.path.join(tmp, "sphere.vtp"))
+    scene = FaceClusterHierarchy(Input=XMLPolyDataReader(FileName=[scene_file]))  # noqa: F821
+    scene.UpdatePipeline()  # as the GUI's Apply does: the array lists come from the input's data
+    solve = VectorRadiositySolve(Input=scene)  # noqa: F821 (defined by LoadPlugin)
+    check(list(solve.Reflectance) == ["CELLS", "Reflectance"], f"Reflectance is selected, got {solve.Reflectance}")
+    check(list(solve.Emission) == ["CELLS", "Emission"], f"Emission is selected, got {solve.Emission}")
+    check(solve.TransferMode == "Vector", f"the transfer mode is Vector, got {solve.TransferMode}")
+    solve.UpdatePipeline()
+    lit = servermanager.Fetch(solve)
+    radiosity = lit.GetCellData().GetArray("Radiosity")
+    check(radiosity is not None and radiosity.GetNumberOfComponents() == 3, "the output has the cell array Radiosity")
+    if radiosity is not None:
+        low, high = radiosity.GetRange(0)
+        check(1.9 < low <= high < 2.1, f"the sphere's radiosity is about 2, got {low} .. {high}")
+    residual = lit.GetFieldData().GetArray("RadiositySolveEnergyResidual")
+    check(residual is not None and residual.GetValue(0) < 0.02, "the statistics ride along, energy is conserved")
+    check(lit.GetFieldData().GetArray("FaceClusterHierarchyTopology") is not None, "the hierarchy passes through")
+    elements = servermanager.Fetch(solve, idx=1)
+    kind = elements.GetCellData().GetArray("ElementKind")
+    check(kind is not None and elements.GetNumberOfCells() > 0, "the second port has the transport elements")
+    names = [solver_prototype.GetOutputPortName(i) for i in range(solver_prototype.GetNumberOfOutputPorts())]
+    check(names == ["Radiosity", "Transport Elements"], f"the output ports are named, got {names}")
+    solve.TransferMode = "Scalar"
+    solve.UpdatePipeline()
+    check(servermanager.Fetch(solve).GetCellData().GetArray("Radiosity") is not None, "the scalar mode runs")
 
 if failures:
     print(f"{len(failures)} checks failed")

@@ -5,14 +5,14 @@ import tempfile
 import unittest
 
 from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkStringArray
+from vtkmodules.vtkCommonCore import vtkStringArray
 from vtkmodules.vtkCommonDataModel import vtkPolyData
-from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 from fcr import vtkFaceClusterHierarchy
 from fcr.messages import MessageCollector
 
 import meshes
+import pipelines
 
 HIERARCHY_ARRAYS = [
     "FaceClusterHierarchyVersion", "FaceClusterHierarchyMesh", "FaceClusterHierarchyTopology",
@@ -37,15 +37,7 @@ def run_loud(mesh, **properties):
 
 
 def write_and_read(mesh, path):
-    writer = vtkXMLPolyDataWriter()
-    writer.SetDataModeToBinary()
-    writer.SetFileName(path)
-    writer.SetInputData(mesh)
-    assert writer.Write() == 1
-    reader = vtkXMLPolyDataReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+    return meshes.read_vtp(meshes.write_vtp(mesh, path))
 
 
 class HierarchyPipeline(unittest.TestCase):
@@ -75,11 +67,7 @@ class HierarchyPipeline(unittest.TestCase):
     def test_input_arrays_pass_through_unchanged(self):
         mesh = meshes.grid(6)
         meshes.add_cell_array(mesh, "Reflectance", 3)
-        point_array = vtkDoubleArray()
-        point_array.SetName("Temperature")
-        for p in range(mesh.GetNumberOfPoints()):
-            point_array.InsertNextValue(p * 1.5)
-        mesh.GetPointData().AddArray(point_array)
+        point_array = meshes.add_point_array(mesh, "Temperature", 1.5)
         out, messages = run(mesh)
         self.assertEqual(messages.warnings, [])
         self.assertTrue((vtk_to_numpy(out.GetCellData().GetArray("Reflectance")) ==
@@ -177,25 +165,14 @@ class HierarchyPipeline(unittest.TestCase):
 
 class ProgressAndAbort(unittest.TestCase):
     def test_progress_rises_to_one(self):
-        from vtkmodules.vtkCommonCore import vtkCommand
         f = vtkFaceClusterHierarchy()
         f.SetInputData(meshes.grid(120))  # 28,800 faces: progress every 16,384 merges
-        seen = []
-        f.AddObserver(vtkCommand.ProgressEvent, lambda caller, event: seen.append(caller.GetProgress()))
-        f.Update()
-        self.assertGreaterEqual(len(seen), 3)
-        self.assertEqual(seen, sorted(seen))
-        self.assertEqual(seen[-1], 1.0)
-        self.assertTrue(any(0.0 < p < 1.0 for p in seen))
+        pipelines.check_progress_rises(self, f)
 
     def test_abort_is_honoured(self):
-        from vtkmodules.vtkCommonCore import vtkCommand
         f = vtkFaceClusterHierarchy()
         f.SetInputData(meshes.grid(120))
-        f.AddObserver(vtkCommand.ProgressEvent, lambda caller, event: caller.SetAbortExecute(1))
-        messages = MessageCollector(f)
-        with meshes.quiet_pipeline():
-            f.Update()
+        messages = pipelines.update_aborting(f)
         self.assertEqual(messages.errors, [])
         self.assertTrue(any("aborted" in w for w in messages.warnings), messages.warnings)
         self.assertIsNone(f.GetOutput().GetFieldData().GetArray("FaceClusterHierarchyTopology"))

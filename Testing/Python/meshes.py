@@ -47,6 +47,16 @@ def add_cell_array(mesh, name, components=1):
     return array
 
 
+def add_point_array(mesh, name, scale=1.0):
+    """Adds a double point array whose value is the point id times `scale`."""
+    array = vtkDoubleArray()
+    array.SetName(name)
+    for p in range(mesh.GetNumberOfPoints()):
+        array.InsertNextValue(p * scale)
+    mesh.GetPointData().AddArray(array)
+    return array
+
+
 class quiet_pipeline:
     """Silences VTK's log on stderr (the executive's "returned failure" report) inside a test
     that expects a filter to refuse its input; the filter's own messages are still observed."""
@@ -61,3 +71,78 @@ class quiet_pipeline:
         from vtkmodules.vtkCommonCore import vtkLogger
         vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_INFO)
         return False
+
+
+def inward_sphere(resolution=100, radius=1.0):
+    """A closed UV sphere (vtkSphereSource, 2 resolution (resolution / 2) triangles) with its faces
+    turned inward: an enclosure where every face sees every other unoccluded."""
+    from vtkmodules.vtkFiltersCore import vtkReverseSense
+    from vtkmodules.vtkFiltersSources import vtkSphereSource
+
+    sphere = vtkSphereSource()
+    sphere.SetRadius(radius)
+    sphere.SetThetaResolution(resolution)
+    sphere.SetPhiResolution(resolution // 2 + 1)
+    inward = vtkReverseSense()
+    inward.SetInputConnection(sphere.GetOutputPort())
+    inward.ReverseCellsOn()
+    inward.ReverseNormalsOn()
+    inward.Update()
+    mesh = vtkPolyData()
+    mesh.ShallowCopy(inward.GetOutput())
+    return mesh
+
+
+def add_uniform_cell_array(mesh, name, value, components=3):
+    """Adds a double cell array with the same value in every component of every cell."""
+    array = vtkDoubleArray()
+    array.SetName(name)
+    array.SetNumberOfComponents(components)
+    array.SetNumberOfTuples(mesh.GetNumberOfCells())
+    array.Fill(value)
+    mesh.GetCellData().AddArray(array)
+    return array
+
+
+def lit_sphere(resolution=100, reflectance=0.5, emission=1.0):
+    """inward_sphere with uniform Reflectance and Emission (3 components): radiosity is
+    emission / (1 - reflectance) everywhere."""
+    mesh = inward_sphere(resolution)
+    add_uniform_cell_array(mesh, "Reflectance", reflectance)
+    add_uniform_cell_array(mesh, "Emission", emission)
+    return mesh
+
+
+def cell_areas(mesh):
+    """The area of every cell, as a numpy array."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputData(mesh)
+    sizes.ComputeVertexCountOff()
+    sizes.ComputeLengthOff()
+    sizes.ComputeVolumeOff()
+    sizes.Update()
+    return vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Area"))
+
+
+def write_vtp(mesh, path):
+    """Writes `mesh` as inline binary .vtp (appended data does not read back on Debian 12, see
+    PLATFORM.md); returns the path."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    writer = vtkXMLPolyDataWriter()
+    writer.SetDataModeToBinary()
+    writer.SetFileName(path)
+    writer.SetInputData(mesh)
+    if writer.Write() != 1:
+        raise RuntimeError(f"cannot write {path}")
+    return path
+
+
+def read_vtp(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()

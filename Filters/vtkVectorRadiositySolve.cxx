@@ -1,0 +1,457 @@
+#include "vtkVectorRadiositySolve.h"
+
+#include "vtkFaceClusterHierarchyArrays.h"
+#include "vtkPolyDataTriangles.h"
+
+#include "EmbreeRayCaster.h"
+#include "RadiositySolver.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkDataObject.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTypeInt64Array.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkVectorRadiositySolve);
+
+namespace
+{
+/// A 3-component double cell array holding one Vector3 per face.
+vtkSmartPointer<vtkDoubleArray> ToCellArray(const char* name, const fcr::LargeVector<fcr::Vector3>& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  if (!values.empty())
+  {
+    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(fcr::Vector3));
+  }
+  return array;
+}
+
+template <typename ArrayType, typename Value>
+void AddStatistic(vtkFieldData* fieldData, const char* name, Value value)
+{
+  vtkNew<ArrayType> array;
+  array->SetName((std::string(vtkVectorRadiositySolve::StatisticsPrefix()) + name).c_str());
+  array->InsertNextValue(value);
+  fieldData->AddArray(array);
+}
+
+void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
+{
+  AddStatistic<vtkIntArray>(fd, "Iterations", s.Iterations);
+  AddStatistic<vtkIntArray>(fd, "RefinementPasses", s.RefinementPasses);
+  AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
+  AddStatistic<vtkTypeInt64Array>(fd, "Elements", s.ElementsCreated);
+  AddStatistic<vtkTypeInt64Array>(fd, "VolumeClusterElements", s.VolumeClusterElements);
+  AddStatistic<vtkTypeInt64Array>(fd, "FaceClusterElements", s.FaceClusterElements);
+  AddStatistic<vtkTypeInt64Array>(fd, "FaceElements", s.FaceElements);
+  AddStatistic<vtkTypeInt64Array>(fd, "SubFaceElements", s.SubFaceElements);
+  AddStatistic<vtkTypeInt64Array>(fd, "LeafElements", s.LeafElements);
+  AddStatistic<vtkTypeInt64Array>(fd, "LinksCreated", s.LinksCreated);
+  AddStatistic<vtkTypeInt64Array>(fd, "Links", s.Links);
+  AddStatistic<vtkTypeInt64Array>(fd, "SelfLinks", s.SelfLinks);
+  AddStatistic<vtkTypeInt64Array>(fd, "RaysCast", s.RaysCast);
+  AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesTouched", s.HierarchyNodesTouched);
+  AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesPresent", s.HierarchyNodesPresent);
+  AddStatistic<vtkDoubleArray>(fd, "SetupSeconds", s.SetupSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "RefineSeconds", s.RefineSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "GatherSeconds", s.GatherSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "PushPullSeconds", s.PushPullSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "PostProcessSeconds", s.PostProcessSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "EmittedPower", s.EmittedPower);
+  AddStatistic<vtkDoubleArray>(fd, "AbsorbedPower", s.AbsorbedPower);
+  AddStatistic<vtkDoubleArray>(fd, "EnergyResidual", s.EnergyResidual);
+}
+
+/// Removes what an earlier solve left on the data (a solved mesh may be solved again).
+void RemoveSolveArrays(vtkPolyData* output)
+{
+  vtkFieldData* fd = output->GetFieldData();
+  const std::string prefix = vtkVectorRadiositySolve::StatisticsPrefix();
+  for (int i = fd->GetNumberOfArrays() - 1; i >= 0; --i)
+  {
+    const char* name = fd->GetAbstractArray(i)->GetName();
+    if (name && std::string(name).compare(0, prefix.size(), prefix) == 0)
+    {
+      fd->RemoveArray(i);
+    }
+  }
+  vtkCellData* cd = output->GetCellData();
+  for (const char* name :
+    { vtkVectorRadiositySolve::RadiosityArrayName(), vtkVectorRadiositySolve::IrradianceArrayName(),
+      vtkVectorRadiositySolve::RadiosityBackArrayName(), vtkVectorRadiositySolve::IrradianceBackArrayName() })
+  {
+    cd->RemoveArray(name);
+  }
+}
+
+/// Whether one channel value of a material is acceptable (NaN never is).
+using ChannelCheck = bool (*)(double);
+bool ValidReflectance(double v)
+{
+  return v >= 0.0 && v < 1.0;
+}
+bool ValidEmission(double v)
+{
+  return v >= 0.0 && std::isfinite(v);
+}
+
+/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
+/// with a channel that fails `valid`.
+vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
+{
+  const vtkIdType faces = array->GetNumberOfTuples();
+  const int components = array->GetNumberOfComponents();
+  values.resize(faces);
+  vtkIdType bad = 0;
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    bool ok = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = array->GetComponent(f, components == 3 ? c : 0);
+      values[f][c] = v;
+      ok = ok && valid(v);
+    }
+    bad += ok ? 0 : 1;
+  }
+  return bad;
+}
+
+/// Output port 1: the leaves' geometry, one triangle per input face under a cluster or face
+/// leaf (on the mesh's own points) and per sub-face leaf (on three points of its own). Back-side
+/// cells are wound the other way so their normals point to the side they stand for.
+void BuildElementsOutput(const fcr::RadiositySolver& solver, const fcr::TriangleMesh& mesh, vtkPolyData* output)
+{
+  const fcr::TransportElements& elements = solver.Elements();
+  vtkIdType cells = 0, subFaces = 0;
+  for (fcr::Index e = 0; e < elements.Count(); ++e)
+  {
+    const fcr::TransportElement& element = elements[e];
+    if (element.IsLeaf())
+    {
+      const bool subFace = element.Kind == fcr::ElementKind::SubFace;
+      cells += subFace ? 1 : element.End - element.Begin;
+      subFaces += subFace ? 1 : 0;
+    }
+  }
+  const vtkIdType meshPoints = static_cast<vtkIdType>(mesh.Points.size());
+  vtkNew<vtkDoubleArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(meshPoints + 3 * subFaces);
+  std::memcpy(xyz->GetPointer(0), mesh.Points.data(), mesh.Points.size() * sizeof(fcr::Vector3));
+  vtkNew<vtkIdTypeArray> connectivity, offsets, ids, faceIds, links;
+  vtkNew<vtkIntArray> levels, kinds, sides;
+  vtkNew<vtkDoubleArray> radiosity;
+  connectivity->SetNumberOfTuples(3 * cells);
+  offsets->SetNumberOfTuples(cells + 1);
+  ids->SetName("ElementId");
+  faceIds->SetName("FaceId");
+  links->SetName("ElementLinks");
+  levels->SetName("ElementLevel");
+  kinds->SetName("ElementKind");
+  sides->SetName("ElementSide");
+  radiosity->SetName(vtkVectorRadiositySolve::RadiosityArrayName());
+  radiosity->SetNumberOfComponents(3);
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, faceIds, links, levels, kinds, sides, radiosity })
+  {
+    array->SetNumberOfTuples(cells);
+  }
+
+  vtkIdType* cellPoints = connectivity->GetPointer(0);
+  fcr::Vector3* newPoints = reinterpret_cast<fcr::Vector3*>(xyz->GetPointer(0)) + meshPoints;
+  vtkIdType nextPoint = meshPoints;
+  vtkIdType cell = 0;
+  auto addCell = [&](fcr::Index e, fcr::Index face, const vtkIdType (&corners)[3], const fcr::Vector3& b) {
+    const fcr::TransportElement& element = elements[e];
+    const bool back = element.Side < 0;
+    cellPoints[3 * cell + 0] = corners[0];
+    cellPoints[3 * cell + 1] = corners[back ? 2 : 1];
+    cellPoints[3 * cell + 2] = corners[back ? 1 : 2];
+    offsets->SetValue(cell, 3 * cell);
+    ids->SetValue(cell, e);
+    faceIds->SetValue(cell, face);
+    links->SetValue(cell, static_cast<vtkIdType>(element.Links.size()));
+    levels->SetValue(cell, element.Level);
+    kinds->SetValue(cell, static_cast<int>(element.Kind));
+    sides->SetValue(cell, element.Side);
+    radiosity->SetTypedTuple(cell, b.data());
+    ++cell;
+  };
+  for (fcr::Index e = 0; e < elements.Count(); ++e)
+  {
+    const fcr::TransportElement& element = elements[e];
+    if (!element.IsLeaf())
+    {
+      continue;
+    }
+    if (element.Kind == fcr::ElementKind::SubFace)
+    {
+      const std::array<fcr::Vector3, 3> corners = elements.Corners(e);
+      const vtkIdType own[3] = { nextPoint, nextPoint + 1, nextPoint + 2 };
+      std::copy(corners.begin(), corners.end(), newPoints + (nextPoint - meshPoints));
+      nextPoint += 3;
+      // After the last push-pull a leaf's scalar power is its area times its radiosity.
+      addCell(e, element.Node, own, element.Area > 0.0 ? fcr::Vector3(element.ScalarPower / element.Area) : element.Emission);
+      continue;
+    }
+    const auto& faceRadiosity = element.Side < 0 ? solver.RadiosityBack : solver.Radiosity;
+    for (fcr::Index s = element.Begin; s < element.End; ++s)
+    {
+      const fcr::Index f = elements.Volumes.SolverFaces[s];
+      const fcr::Triangle& t = mesh.Triangles[f];
+      const vtkIdType shared[3] = { t[0], t[1], t[2] };
+      addCell(e, f, shared, faceRadiosity[f]);
+    }
+  }
+  offsets->SetValue(cells, 3 * cells);
+
+  vtkNew<vtkPoints> points;
+  points->SetData(xyz);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+  output->SetPoints(points);
+  output->SetPolys(polys);
+  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, levels, kinds, sides, links, faceIds, radiosity })
+  {
+    output->GetCellData()->AddArray(array);
+  }
+}
+} // namespace
+
+vtkVectorRadiositySolve::vtkVectorRadiositySolve()
+{
+  this->SetNumberOfOutputPorts(2);
+  const fcr::RadiositySettings defaults;
+  this->Epsilon = defaults.Epsilon;
+  this->SamplesPerLink = defaults.SamplesPerLink;
+  this->MinimumAreaFraction = defaults.MinimumAreaFraction;
+  this->MaximumIterations = defaults.MaximumIterations;
+  this->ConvergenceTolerance = defaults.ConvergenceTolerance;
+  this->OccludedEpsilonFactor = defaults.OccludedEpsilonFactor;
+  this->TwoSided = defaults.TwoSided;
+  this->TransferMode = static_cast<int>(defaults.Mode);
+  this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
+  this->Seed = static_cast<int>(defaults.Seed);
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
+  this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
+}
+
+const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
+{
+  return this->TransferMode == SCALAR ? "Scalar" : "Vector";
+}
+
+namespace
+{
+/// The name an input array is selected by, for messages.
+std::string SelectedName(vtkInformation* info, const char* fallback)
+{
+  const char* name = info ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
+  return name ? name : fallback;
+}
+}
+
+bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials)
+{
+  struct Material
+  {
+    int ArrayIndex;
+    const char* Default;
+    const char* Role;
+    fcr::LargeVector<fcr::Vector3>* Values;
+    ChannelCheck Valid;
+    const char* Rule;
+    const char* Bad;
+  };
+  const Material wanted[2] = {
+    { 0, "Reflectance", "diffuse reflectance", &materials.Reflectance, ValidReflectance,
+      "Reflectance must be below 1 (no surface reflects more light than it receives) and at least 0",
+      "a channel outside [0, 1) or NaN" },
+    { 1, "Emission", "emission", &materials.Emission, ValidEmission, "Emission must be finite and at least 0",
+      "a negative, NaN or infinite channel" }
+  };
+  for (const Material& m : wanted)
+  {
+    const std::string name = SelectedName(this->GetInputArrayInformation(m.ArrayIndex), m.Default);
+    int association = -1;
+    vtkDataArray* array = this->GetInputArrayToProcess(m.ArrayIndex, input, association);
+    if (!array || association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    {
+      vtkErrorMacro("The input has no cell array '" << name << "' (" << m.Role
+                                                     << ", 1 or 3 components per face); add it or select another.");
+      return false;
+    }
+    if (array->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfTuples()
+                                       << " values for " << input->GetNumberOfCells() << " faces.");
+      return false;
+    }
+    if (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3)
+    {
+      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfComponents()
+                                       << " components; it needs 3 (red, green, blue) or 1 (grey).");
+      return false;
+    }
+    const vtkIdType bad = ReadChannels(array, *m.Values, m.Valid);
+    if (bad > 0)
+    {
+      vtkErrorMacro(<< m.Rule << ": " << bad << " of " << array->GetNumberOfTuples() << " faces of the cell array '"
+                    << name << "' have " << m.Bad << ".");
+      return false;
+    }
+  }
+  return true;
+}
+
+fcr::RadiositySettings vtkVectorRadiositySolve::Settings() const
+{
+  fcr::RadiositySettings settings;
+  settings.Epsilon = this->Epsilon;
+  settings.SamplesPerLink = this->SamplesPerLink;
+  settings.MinimumAreaFraction = this->MinimumAreaFraction;
+  settings.MaximumIterations = this->MaximumIterations;
+  settings.ConvergenceTolerance = this->ConvergenceTolerance;
+  settings.OccludedEpsilonFactor = this->OccludedEpsilonFactor;
+  settings.TwoSided = this->TwoSided;
+  settings.Mode = this->TransferMode == SCALAR ? fcr::TransferMode::Scalar : fcr::TransferMode::Vector;
+  settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
+  settings.Seed = static_cast<std::uint64_t>(this->Seed);
+  return settings;
+}
+
+int vtkVectorRadiositySolve::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* elementsOutput = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !output || !elementsOutput)
+  {
+    vtkErrorMacro("Input or output is not vtkPolyData.");
+    return 0;
+  }
+  // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
+  // stays to be mistaken for this one's.
+  output->ShallowCopy(input);
+  RemoveSolveArrays(output);
+  elementsOutput->Initialize();
+  if (input->GetNumberOfCells() == 0 || input->GetNumberOfPoints() == 0)
+  {
+    vtkWarningMacro("The input has no cells; there is nothing to light.");
+    return 1;
+  }
+  if (!vtkFaceClusterHierarchyArrays::HasHierarchy(input->GetFieldData()))
+  {
+    vtkErrorMacro("The input has no face cluster hierarchy: apply FaceClusterHierarchy (vtkFaceClusterHierarchy) "
+                  "to the mesh first, and solve its output.");
+    return 0;
+  }
+  fcr::TriangleMesh mesh;
+  fcr::FaceClusterTree tree;
+  std::string problem;
+  if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem) ||
+    !vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
+  {
+    vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
+                  << "FaceClusterHierarchy to this mesh first, and solve its output.");
+    return 0;
+  }
+  fcr::SurfaceMaterials materials;
+  if (!this->ReadMaterials(input, materials))
+  {
+    return 0;
+  }
+  const bool emits = std::any_of(
+    materials.Emission.begin(), materials.Emission.end(), [](const fcr::Vector3& e) { return e.maxCoeff() > 0.0; });
+  if (!emits)
+  {
+    vtkWarningMacro("No face emits; radiosity is zero.");
+  }
+
+  double lastProgress = -1.0;
+  auto progress = [this, &lastProgress](double fraction) {
+    if (fraction != lastProgress)
+    {
+      lastProgress = fraction;
+      this->UpdateProgress(fraction);
+    }
+    return !this->CheckAbort();
+  };
+  try
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const fcr::EmbreeRayCaster rays(mesh);
+    const double raySceneSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fcr::RadiositySolver solver(mesh, tree, materials, rays, this->Settings());
+    if (!solver.Solve(progress))
+    {
+      vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
+      output->Initialize();
+      return 1;
+    }
+    vtkCellData* cd = output->GetCellData();
+    cd->AddArray(ToCellArray(RadiosityArrayName(), solver.Radiosity));
+    cd->AddArray(ToCellArray(IrradianceArrayName(), solver.Irradiance));
+    if (this->TwoSided)
+    {
+      cd->AddArray(ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
+      cd->AddArray(ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
+    }
+    // The ray-casting scene is built here, not by the solver; count it as setup.
+    fcr::RadiosityStatistics s = solver.Statistics();
+    s.SetupSeconds += raySceneSeconds;
+    AddStatistics(s, output->GetFieldData());
+    BuildElementsOutput(solver, mesh, elementsOutput);
+    vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
+                            << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The radiosity solve failed: " << e.what() << ".");
+    output->ShallowCopy(input);
+    RemoveSolveArrays(output);
+    elementsOutput->Initialize();
+    return 0;
+  }
+  return 1;
+}
+
+void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Epsilon: " << this->Epsilon << "\n";
+  os << indent << "SamplesPerLink: " << this->SamplesPerLink << "\n";
+  os << indent << "MinimumAreaFraction: " << this->MinimumAreaFraction << "\n";
+  os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
+  os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
+  os << indent << "OccludedEpsilonFactor: " << this->OccludedEpsilonFactor << "\n";
+  os << indent << "TwoSided: " << (this->TwoSided ? "On" : "Off") << "\n";
+  os << indent << "TransferMode: " << this->GetTransferModeAsString() << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "Seed: " << this->Seed << "\n";
+}

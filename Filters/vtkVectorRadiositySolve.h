@@ -1,0 +1,219 @@
+/**
+ * @class   vtkVectorRadiositySolve
+ * @brief   face cluster radiosity: diffuse interreflection over the face cluster hierarchy
+ *
+ * vtkVectorRadiositySolve computes the radiosity of every face of a mesh prepared by
+ * vtkFaceClusterHierarchy, with the hierarchical solver of Willmott, Heckbert and Garland
+ * ("Face Cluster Radiosity", 1999). Light travels along links between transport elements:
+ * volume clusters over the mesh's connected pieces, the face clusters of the hierarchy, the
+ * input faces and regular sub-faces below them. A link carries an irradiance vector from the
+ * source's power vector, so every face of a curved cluster takes max(n . E, 0) for its own
+ * normal n. Links whose estimated error is above Epsilon times the emitted power are split
+ * (the larger element first); between refinements the solver gathers and pushes and pulls
+ * until the total power settles. Elements are made only where refinement opens them, so the
+ * cost follows the lighting, not the polygon count.
+ *
+ * Input: the output of vtkFaceClusterHierarchy (triangles, with the hierarchy in field data;
+ * a hierarchy that is missing or was built for another mesh is refused) with two cell arrays
+ * selected by SetInputArrayToProcess:
+ * - index 0, default "Reflectance": diffuse reflectance per colour channel, each in [0, 1);
+ * - index 1, default "Emission": radiant exitance per channel, W per unit area, at least 0.
+ * Both may have 3 components (RGB) or 1 (grey, used for all three channels). NaN, reflectance
+ * of 1 or more, and negative emission are refused with the number of offending faces. When no
+ * face emits, the output is computed anyway (all zero) with a warning.
+ *
+ * Output port 0 ("Radiosity" in ParaView): the input (every point, cell and field array passed
+ * through, the hierarchy included) plus the double cell arrays "Radiosity" and "Irradiance"
+ * (3 components, W per unit area, on the side the face's normal points to), with
+ * "RadiosityBack" and "IrradianceBack" when TwoSided, and the solve's statistics as field
+ * arrays "RadiositySolve*" (see Documentation/solver-arrays.md). Results of an earlier solve
+ * on the input are replaced, and dropped when the input is refused.
+ *
+ * Output port 1 ("Transport Elements"): the elements the solution ended on (the leaves of the
+ * element hierarchy), as triangles: a cluster or face leaf contributes its input faces (on the
+ * mesh's points), a sub-face its own triangle. Cell arrays "ElementId", "ElementLevel",
+ * "ElementKind" (0 volume cluster, 1 face cluster, 2 face, 3 sub-face), "ElementSide",
+ * "ElementLinks", "FaceId" and "Radiosity".
+ *
+ * Progress is reported while the solve refines; an abort leaves both outputs empty, with a
+ * warning.
+ *
+ * @warning The result does not depend on NumberOfThreads; the same Seed gives the same result.
+ *
+ * @sa
+ * vtkFaceClusterHierarchy, which prepares the input. Andrew J. Willmott, Paul S. Heckbert,
+ * Michael Garland, "Face Cluster Radiosity", Eurographics Rendering Workshop 1999.
+ */
+
+#ifndef vtkVectorRadiositySolve_h
+#define vtkVectorRadiositySolve_h
+
+#include "FaceClusterRadiosityFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+namespace fcr
+{
+struct RadiositySettings;
+struct SurfaceMaterials;
+}
+
+class FACECLUSTERRADIOSITYFILTERS_EXPORT vtkVectorRadiositySolve : public vtkPolyDataAlgorithm
+{
+public:
+  /**
+   * Construct with the solver's defaults: Epsilon 1e-4, SamplesPerLink 16, MinimumAreaFraction
+   * 1e-6, MaximumIterations 200, ConvergenceTolerance 1e-5, OccludedEpsilonFactor 0.25,
+   * TwoSided off, TransferMode Vector, NumberOfThreads 0 (all cores), Seed 1999; reflectance
+   * from the cell array "Reflectance", emission from "Emission".
+   */
+  static vtkVectorRadiositySolve* New();
+  vtkTypeMacro(vtkVectorRadiositySolve, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * How a link carries light: VECTOR, irradiance and power vectors (the paper's method; curved
+   * clusters shade smoothly), or SCALAR, one irradiance for all faces of a cluster whatever
+   * their orientation (faceted where clusters are coarse; for comparison).
+   */
+  enum TransferModes
+  {
+    VECTOR = 0,
+    SCALAR = 1
+  };
+
+  ///@{
+  /**
+   * Largest error a link may carry, as a fraction of the scene's emitted power. Smaller is
+   * more accurate and slower (more links, finer elements). Default 1e-4.
+   */
+  vtkSetClampMacro(Epsilon, double, 1e-12, VTK_DOUBLE_MAX);
+  vtkGetMacro(Epsilon, double);
+  ///@}
+
+  ///@{
+  /**
+   * Sample point pairs per link, for its transport, visibility (rays) and error estimate.
+   * More samples find small occluders and shadow boundaries more reliably. Default 16.
+   */
+  vtkSetClampMacro(SamplesPerLink, int, 1, 256);
+  vtkGetMacro(SamplesPerLink, int);
+  ///@}
+
+  ///@{
+  /**
+   * Faces and sub-faces no larger than this fraction of the scene's total area are not split,
+   * which bounds refinement near contacts and corners. Default 1e-6.
+   */
+  vtkSetClampMacro(MinimumAreaFraction, double, 0.0, 1.0);
+  vtkGetMacro(MinimumAreaFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * Gather / push-pull sweeps at most, over all refinement passes. The solve stops there
+   * unconverged (RadiositySolveConverged is then 0). Default 200.
+   */
+  vtkSetClampMacro(MaximumIterations, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * The inner iteration stops when the total power changes by less than this fraction from
+   * one sweep to the next. Default 1e-5.
+   */
+  vtkSetClampMacro(ConvergenceTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ConvergenceTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Links that are partly occluded are refined against this fraction of Epsilon, so shadow
+   * boundaries get finer elements than unoccluded transport. Default 0.25.
+   */
+  vtkSetClampMacro(OccludedEpsilonFactor, double, 0.0, 1.0);
+  vtkGetMacro(OccludedEpsilonFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on, faces emit and reflect on both sides (each side its own elements, both with the
+   * face's reflectance and emission), and the output also has RadiosityBack and
+   * IrradianceBack. When off, faces act only on the side their normal (right-hand vertex
+   * order) points to. Default off.
+   */
+  vtkSetMacro(TwoSided, bool);
+  vtkGetMacro(TwoSided, bool);
+  vtkBooleanMacro(TwoSided, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How links carry light, VECTOR (default) or SCALAR; see TransferModes.
+   */
+  vtkSetClampMacro(TransferMode, int, VECTOR, SCALAR);
+  vtkGetMacro(TransferMode, int);
+  void SetTransferModeToVector() { this->SetTransferMode(VECTOR); }
+  void SetTransferModeToScalar() { this->SetTransferMode(SCALAR); }
+  const char* GetTransferModeAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * Threads for link estimation, gathering and post-processing; 0 uses one per core. The
+   * result is the same for any number. Default 0.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Seed of the sample patterns on the elements; the same seed gives the same result bit for
+   * bit. Default 1999.
+   */
+  vtkSetClampMacro(Seed, int, 0, VTK_INT_MAX);
+  vtkGetMacro(Seed, int);
+  ///@}
+
+  /**
+   * Names of the arrays this filter adds.
+   */
+  static const char* RadiosityArrayName() { return "Radiosity"; }
+  static const char* IrradianceArrayName() { return "Irradiance"; }
+  static const char* RadiosityBackArrayName() { return "RadiosityBack"; }
+  static const char* IrradianceBackArrayName() { return "IrradianceBack"; }
+  /**
+   * Prefix of the field arrays holding the solve's statistics.
+   */
+  static const char* StatisticsPrefix() { return "RadiositySolve"; }
+
+protected:
+  vtkVectorRadiositySolve();
+  ~vtkVectorRadiositySolve() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Reads and checks the selected reflectance and emission arrays; false (with an error) when
+  /// one is missing, of the wrong shape or out of range.
+  bool ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials);
+  /// The properties as the core solver's settings.
+  fcr::RadiositySettings Settings() const;
+
+  // Defaults are fcr::RadiositySettings', set in the constructor.
+  double Epsilon;
+  int SamplesPerLink;
+  double MinimumAreaFraction;
+  int MaximumIterations;
+  double ConvergenceTolerance;
+  double OccludedEpsilonFactor;
+  bool TwoSided;
+  int TransferMode;
+  int NumberOfThreads;
+  int Seed;
+
+private:
+  vtkVectorRadiositySolve(const vtkVectorRadiositySolve&) = delete;
+  void operator=(const vtkVectorRadiositySolve&) = delete;
+};
+
+#endif
