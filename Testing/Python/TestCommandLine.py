@@ -1,4 +1,5 @@
-"""python3 -m fcr: help, the hierarchy command with its progress report, and clear errors."""
+"""python3 -m fcr: help, the hierarchy and solve commands with their progress reports, and clear
+errors."""
 import os
 import subprocess
 import sys
@@ -6,6 +7,8 @@ import tempfile
 import unittest
 
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+import meshes
 
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BUNNY = os.path.join(SOURCE, "Data", "bunny.vtp")
@@ -20,9 +23,15 @@ class CommandLine(unittest.TestCase):
         result = fcr("--help")
         self.assertEqual(result.returncode, 0)
         self.assertIn("hierarchy", result.stdout)
+        self.assertIn("solve", result.stdout)
         result = fcr("hierarchy", "--help")
         self.assertEqual(result.returncode, 0)
         for option in ("--clusters", "--png", "--shape-weight", "--balance-weight", "--size-weight", "--coverage-weight"):
+            self.assertIn(option, result.stdout)
+        result = fcr("solve", "--help")
+        self.assertEqual(result.returncode, 0)
+        for option in ("--elements", "--reflectance", "--emission", "--epsilon", "--samples", "--two-sided",
+                       "--transfer", "--threads", "--seed", "--max-iterations", "--clusters"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):
@@ -60,19 +69,12 @@ class CommandLine(unittest.TestCase):
             self.assertIn("unknown mesh format '.xyz'", result.stderr)
 
     def test_bad_mesh_is_an_error_exit(self):
-        from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
         import math
-        import meshes
 
         with tempfile.TemporaryDirectory() as tmp:
             mesh = meshes.grid(2)
             mesh.GetPoints().SetPoint(4, math.nan, 0.5, 0.0)
-            bad = os.path.join(tmp, "nan.vtp")
-            writer = vtkXMLPolyDataWriter()
-            writer.SetDataModeToBinary()
-            writer.SetFileName(bad)
-            writer.SetInputData(mesh)
-            writer.Write()
+            bad = meshes.write_vtp(mesh, os.path.join(tmp, "nan.vtp"))
             result = fcr("hierarchy", bad, "-o", os.path.join(tmp, "o.vtp"), "-q")
             self.assertEqual(result.returncode, 1)
             self.assertIn("error: Cannot build a face cluster hierarchy: 1 of 9 points have NaN", result.stderr)
@@ -88,6 +90,70 @@ class CommandLine(unittest.TestCase):
             self.assertEqual(result.returncode, 1)
             self.assertIn(f"error: {broken} has no faces to cluster", result.stderr)
             self.assertFalse(os.path.exists(os.path.join(tmp, "o.vtp")))
+
+
+class SolveCommand(unittest.TestCase):
+    def test_solve_writes_radiosity_and_reports(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = meshes.write_vtp(meshes.lit_sphere(40), os.path.join(tmp, "sphere.vtp"))  # 1,520 triangles
+            output, elements = os.path.join(tmp, "lit.vtp"), os.path.join(tmp, "elements.vtp")
+            result = fcr("solve", scene, "-o", output, "--elements", elements)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            summary = result.stdout.splitlines()[0]
+            for text in ("1520 faces", "hierarchy", "solve", "refine", "gather", "push-pull", "elements", "leaves",
+                         "links", "energy residual", output):
+                self.assertIn(text, summary)
+            self.assertIn("Radiosity solve: 100%", result.stderr)
+            lit = meshes.read_vtp(output)
+            radiosity = lit.GetCellData().GetArray("Radiosity")
+            self.assertEqual(radiosity.GetNumberOfTuples(), 1520)
+            low, high = radiosity.GetRange(0)
+            self.assertTrue(1.8 < low <= high < 2.2, (low, high))  # e / (1 - rho) = 2
+            self.assertIsNotNone(lit.GetFieldData().GetArray("RadiositySolveEnergyResidual"))
+            self.assertIsNotNone(lit.GetFieldData().GetArray("FaceClusterHierarchyTopology"))
+            self.assertGreater(meshes.read_vtp(elements).GetNumberOfCells(), 0)
+            # The solved file brings its hierarchy, which is reused; the options reach the solver.
+            again = os.path.join(tmp, "again.vtp")
+            result = fcr("solve", output, "-o", again, "-q", "--two-sided", "--transfer", "scalar")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertEqual(result.stderr, "")
+            self.assertIsNotNone(meshes.read_vtp(again).GetCellData().GetArray("RadiosityBack"))
+
+    def test_other_array_names(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            mesh = meshes.inward_sphere(30)
+            meshes.add_uniform_cell_array(mesh, "albedo", 0.3, components=1)
+            meshes.add_uniform_cell_array(mesh, "lamps", 1.0, components=1)
+            scene = meshes.write_vtp(mesh, os.path.join(tmp, "sphere.vtp"))
+            result = fcr("solve", scene, "-o", os.path.join(tmp, "lit.vtp"), "-q")
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("no cell array 'Reflectance'", result.stderr)
+            self.assertIn("no cell array 'Emission'", result.stderr)
+            result = fcr("solve", scene, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--reflectance", "albedo",
+                         "--emission", "lamps")
+            self.assertEqual(result.returncode, 0, result.stderr)
+
+    def test_mesh_without_materials_is_a_clear_error(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            output = os.path.join(tmp, "o.vtp")
+            result = fcr("solve", BUNNY, "-o", output)
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("has no cell array 'Reflectance'", result.stderr)
+            self.assertIn("--reflectance and --emission", result.stderr)
+            self.assertNotIn("Traceback", result.stderr)
+            self.assertFalse(os.path.exists(output))
+
+    def test_bad_reflectance_is_an_error_exit(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            mesh = meshes.lit_sphere(30)
+            mesh.GetCellData().GetArray("Reflectance").SetComponent(5, 0, 1.0)
+            scene = meshes.write_vtp(mesh, os.path.join(tmp, "sphere.vtp"))
+            output = os.path.join(tmp, "o.vtp")
+            result = fcr("solve", scene, "-o", output, "-q")
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("error: Reflectance must be below 1", result.stderr)
+            self.assertIn(f"1 of {mesh.GetNumberOfCells()} faces", result.stderr)
+            self.assertFalse(os.path.exists(output))
 
 
 if __name__ == "__main__":

@@ -1,4 +1,5 @@
-"""The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]``."""
+"""The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]`` and
+``python3 -m fcr solve MESH -o OUT.vtp``."""
 import argparse
 import sys
 import time
@@ -8,10 +9,28 @@ from .messages import MessageCollector
 from .progress import ProgressBar
 
 
-def _hierarchy(args):
+def _update(algorithm, label, quiet):
+    """Runs `algorithm` with a progress bar (unless quiet) and prints its warnings and errors.
+    Returns the seconds it took, or None when it reported an error."""
+    messages = MessageCollector(algorithm)
+    bar = None if quiet else ProgressBar(label)
+    if bar:
+        bar.watch(algorithm)
+    start = time.monotonic()
+    algorithm.Update()
+    seconds = time.monotonic() - start
+    if bar:
+        bar.finish()
+    for warning in messages.warnings:
+        print(f"warning: {warning}", file=sys.stderr)
+    for error in messages.errors:
+        print(f"error: {error}", file=sys.stderr)
+    return None if messages.errors else seconds
+
+
+def _new_hierarchy(args, mesh):
     from . import vtkFaceClusterHierarchy
 
-    mesh = files.read_mesh(args.mesh)
     hierarchy = vtkFaceClusterHierarchy()
     hierarchy.SetInputData(mesh)
     hierarchy.SetClusterCount(args.clusters)
@@ -21,20 +40,13 @@ def _hierarchy(args):
     hierarchy.SetBalanceWeight(args.balance_weight)
     hierarchy.SetSizeWeight(args.size_weight)
     hierarchy.SetCoverageWeight(args.coverage_weight)
-    messages = MessageCollector(hierarchy)
-    bar = None if args.quiet else ProgressBar("Face cluster hierarchy")
-    if bar:
-        bar.watch(hierarchy)
-    start = time.monotonic()
-    hierarchy.Update()
-    seconds = time.monotonic() - start
-    if bar:
-        bar.finish()
-    for warning in messages.warnings:
-        print(f"warning: {warning}", file=sys.stderr)
-    if messages.errors:
-        for error in messages.errors:
-            print(f"error: {error}", file=sys.stderr)
+    return hierarchy
+
+
+def _hierarchy(args):
+    hierarchy = _new_hierarchy(args, files.read_mesh(args.mesh))
+    seconds = _update(hierarchy, "Face cluster hierarchy", args.quiet)
+    if seconds is None:
         return 1
     output = hierarchy.GetOutput()
     if output.GetNumberOfCells() == 0:
@@ -54,8 +66,85 @@ def _hierarchy(args):
     return 0
 
 
+def _missing_materials(mesh, args):
+    """The sentence saying which material arrays the mesh lacks, or None."""
+    cells = mesh.GetCellData()
+    missing = [f"no cell array '{name}' ({what})" for name, what in (
+        (args.reflectance, "per-face reflectance, 3 components in [0, 1) or 1 for grey"),
+        (args.emission, "per-face emission, W per unit area, 3 components or 1"))
+        if cells.GetArray(name) is None]
+    if not missing:
+        return None
+    return (f"{args.mesh} has {' and '.join(missing)}; the solver needs both. Add them to the mesh, or name "
+            f"other cell arrays with --reflectance and --emission (a library of scenes with materials is to come)")
+
+
+def _solve(args):
+    from . import vtkVectorRadiositySolve
+
+    mesh = files.read_mesh(args.mesh)
+    problem = _missing_materials(mesh, args)
+    if problem:
+        print(f"error: {problem}", file=sys.stderr)
+        return 1
+    # A mesh saved by `fcr hierarchy` (or by an earlier solve) brings its hierarchy: reuse it.
+    hierarchy = _new_hierarchy(args, mesh)
+    hierarchy.ReuseInputHierarchyOn()
+    hierarchy_seconds = _update(hierarchy, "Face cluster hierarchy", args.quiet)
+    if hierarchy_seconds is None:
+        return 1
+    solver = vtkVectorRadiositySolve()
+    solver.SetInputConnection(hierarchy.GetOutputPort())
+    solver.SetInputArrayToProcess(0, 0, 0, 1, args.reflectance)  # 1: cell data
+    solver.SetInputArrayToProcess(1, 0, 0, 1, args.emission)
+    solver.SetEpsilon(args.epsilon)
+    solver.SetSamplesPerLink(args.samples)
+    solver.SetMaximumIterations(args.max_iterations)
+    solver.SetTwoSided(args.two_sided)
+    solver.SetTransferMode(vtkVectorRadiositySolve.SCALAR if args.transfer == "scalar" else vtkVectorRadiositySolve.VECTOR)
+    solver.SetNumberOfThreads(args.threads)
+    solver.SetSeed(args.seed)
+    seconds = _update(solver, "Radiosity solve", args.quiet)
+    if seconds is None:
+        return 1
+    output = solver.GetOutput()
+    if output.GetCellData().GetArray("Radiosity") is None:
+        print(f"error: {args.mesh} has no faces to light", file=sys.stderr)
+        return 1
+    files.write_mesh(output, args.output)
+    if args.elements:
+        files.write_mesh(solver.GetOutputDataObject(1), args.elements)
+
+    def stat(name):
+        return output.GetFieldData().GetArray("RadiositySolve" + name).GetValue(0)
+
+    phases = ", ".join(f"{label} {stat(name + 'Seconds'):.2f}" for label, name in (
+        ("setup", "Setup"), ("refine", "Refine"), ("gather", "Gather"), ("push-pull", "PushPull"),
+        ("post", "PostProcess")))
+    converged = "" if stat("Converged") else " (not converged)"
+    print(f"{args.mesh}: {output.GetNumberOfCells()} faces, hierarchy {hierarchy_seconds:.2f} s, solve {seconds:.2f} s "
+          f"({phases} s); {stat('Elements')} elements ({stat('LeafElements')} leaves), {stat('Links')} links, "
+          f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {args.output}")
+    if args.elements:
+        print(f"transport elements -> {args.elements}")
+    return 0
+
+
+def _add_hierarchy_options(command, defaults):
+    command.add_argument("--clusters", type=int, default=100,
+                         help="clusters in the cut labelled FaceClusterId (default 100)")
+    for name, text in (("planarity", "plane fit error"), ("orientation", "normals against the plane"),
+                       ("shape", "irregularity growth"), ("balance", "lopsided merges"),
+                       ("size", "log2 of merged area over mesh area"),
+                       ("coverage", "merged area over mesh area")):
+        value = getattr(defaults, f"Get{name.capitalize()}Weight")()
+        command.add_argument(f"--{name}-weight", type=float, default=value,
+                             help=f"weight of the {name} term ({text}); default {value:g}")
+    command.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+
+
 def build_parser():
-    from . import vtkFaceClusterHierarchy
+    from . import vtkFaceClusterHierarchy, vtkVectorRadiositySolve
 
     parser = argparse.ArgumentParser(
         prog="python3 -m fcr",
@@ -71,18 +160,42 @@ def build_parser():
     hierarchy.add_argument("-o", "--output", required=True, help="output .vtp file")
     hierarchy.add_argument("--png", help="also render the clusters to this PNG (needs an X server; "
                                          "use xvfb-run -a without a display)")
-    hierarchy.add_argument("--clusters", type=int, default=100,
-                           help="clusters in the cut labelled FaceClusterId (default 100)")
-    defaults = vtkFaceClusterHierarchy()
-    for name, text in (("planarity", "plane fit error"), ("orientation", "normals against the plane"),
-                       ("shape", "irregularity growth"), ("balance", "lopsided merges"),
-                       ("size", "log2 of merged area over mesh area"),
-                       ("coverage", "merged area over mesh area")):
-        value = getattr(defaults, f"Get{name.capitalize()}Weight")()
-        hierarchy.add_argument(f"--{name}-weight", type=float, default=value,
-                               help=f"weight of the {name} term ({text}); default {value:g}")
-    hierarchy.add_argument("-q", "--quiet", action="store_true", help="no progress bar")
+    hierarchy_defaults = vtkFaceClusterHierarchy()
+    _add_hierarchy_options(hierarchy, hierarchy_defaults)
     hierarchy.set_defaults(run=_hierarchy)
+
+    solve = commands.add_parser(
+        "solve", help="solve for the radiosity of a mesh with reflectance and emission",
+        description="Computes the radiosity of every face of a mesh (.vtp, .vtk, .ply, .stl, .obj) "
+                    "with per-face cell arrays of reflectance and emission, by face cluster "
+                    "radiosity, and writes the mesh with the cell arrays Radiosity and Irradiance "
+                    "and the solve's statistics (field arrays RadiositySolve*) to a .vtp file. A "
+                    "hierarchy saved in the mesh (by `hierarchy`) is reused; otherwise one is built.")
+    solve.add_argument("mesh", help="input mesh file with cell arrays of reflectance and emission")
+    solve.add_argument("-o", "--output", required=True, help="output .vtp file")
+    solve.add_argument("--elements", help="also write the transport elements of the solution to this .vtp")
+    solve.add_argument("--reflectance", default="Reflectance",
+                       help="cell array of reflectance, each channel in [0, 1) (default Reflectance)")
+    solve.add_argument("--emission", default="Emission",
+                       help="cell array of emission, W per unit area (default Emission)")
+    solver_defaults = vtkVectorRadiositySolve()
+    solve.add_argument("--epsilon", type=float, default=solver_defaults.GetEpsilon(),
+                       help="largest error of a link as a fraction of the emitted power; smaller is more "
+                            f"accurate and slower (default {solver_defaults.GetEpsilon():g})")
+    solve.add_argument("--samples", type=int, default=solver_defaults.GetSamplesPerLink(),
+                       help=f"sample pairs per link (default {solver_defaults.GetSamplesPerLink()})")
+    solve.add_argument("--max-iterations", type=int, default=solver_defaults.GetMaximumIterations(),
+                       help=f"gather sweeps at most (default {solver_defaults.GetMaximumIterations()})")
+    solve.add_argument("--two-sided", action="store_true",
+                       help="faces emit and reflect on both sides (adds RadiosityBack, IrradianceBack)")
+    solve.add_argument("--transfer", choices=("vector", "scalar"), default="vector",
+                       help="how links carry light: irradiance vectors (default) or scalars, for comparison")
+    solve.add_argument("--threads", type=int, default=solver_defaults.GetNumberOfThreads(),
+                       help="threads, 0 for one per core (default); the result does not depend on it")
+    solve.add_argument("--seed", type=int, default=solver_defaults.GetSeed(),
+                       help=f"seed of the sample patterns (default {solver_defaults.GetSeed()})")
+    _add_hierarchy_options(solve, hierarchy_defaults)
+    solve.set_defaults(run=_solve)
     return parser
 
 
