@@ -47,3 +47,11 @@ target_link_libraries(BenchmarkHierarchy PRIVATE FaceClusterRadiosity::Filters V
   VTK::CommonDataModel)
 add_test(NAME Benchmark.HierarchySmoke COMMAND BenchmarkHierarchy --faces 20000,80000 --runs 1)
 set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300)
+
+# The solver benchmark (run by hand, see Documentation/solver-benchmark.md), and its smoke run.
+add_executable(BenchmarkSolver Benchmarks/BenchmarkSolver.cxx "${CMAKE_SOURCE_DIR}/Filters/vtkPolyDataTriangles.cxx")
+target_include_directories(BenchmarkSolver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_SOURCE_DIR}/Filters")
+target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
+target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
+set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)

@@ -93,10 +93,11 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   }
 
   std::array<double, MaximumSamples> kernels;
-  double sum = 0.0;
+  double sum = 0.0, unoccludedSum = 0.0;
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
   int facing = 0, visible = 0;
   Vector3 directionSum = Vector3::Zero();
+  Vector3 lightDirection = Vector3::Zero(); // kernel-weighted: where the light comes from
   for (int k = 0; k < n; ++k)
   {
     const Vector3& p = x[k];
@@ -128,6 +129,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     {
       ++facing;
       ++estimate.Rays;
+      unoccludedSum += kernel;
       if (this->Rays.Occluded(p, q))
       {
         kernel = 0.0;
@@ -135,6 +137,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       else
       {
         ++visible;
+        lightDirection += kernel * d.normalized();
       }
     }
     kernels[k] = kernel;
@@ -144,18 +147,24 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   }
   if (visible == 0)
   {
-    // Two flat elements are integrated exactly per point: nothing seen means nothing to see.
-    // Otherwise the samples may just have missed what the elements exchange (clusters that
-    // straddle each other's planes), so the link stays with no transfer and an error bounded
-    // by the form factor the elements' distance allows.
-    if (!r.IsCluster() && !s.IsCluster())
+    // Two flat elements are integrated exactly per point: if none faces the other, there is
+    // nothing to see. Otherwise the link stays, carrying nothing, with the error of what the
+    // blocked pairs would carry (a shadow the samples fell into entirely) or, where no pair
+    // even faced (clusters straddling each other's planes), of the form factor the elements'
+    // distance allows.
+    if (facing == 0 && !r.IsCluster() && !s.IsCluster())
     {
       estimate.Empty = true;
       return estimate;
     }
-    const double gapDistance = std::max(0.0, (s.Centroid - r.Centroid).norm() - r.Radius - s.Radius);
-    const double bound = std::min(std::min(1.0, s.Area / r.Area), s.Area / (Pi * gapDistance * gapDistance));
+    double bound = unoccludedSum / n * s.Area;
+    if (facing == 0)
+    {
+      const double gapDistance = std::max(0.0, (s.Centroid - r.Centroid).norm() - r.Radius - s.Radius);
+      bound = std::min(std::min(1.0, s.Area / r.Area), s.Area / (Pi * gapDistance * gapDistance));
+    }
     estimate.Link.Visibility = 0.0f;
+    estimate.Link.PartlyOccluded = facing > 0;
     estimate.Link.ErrorFactor = static_cast<float>(r.Area * bound);
     return estimate;
   }
@@ -169,45 +178,53 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   {
     link.Transport = Vector3(std::min(s.Area * mean, formFactorLimit), 0.0, 0.0);
     link.Visibility = 1.0f;
-    link.ErrorFactor = static_cast<float>(r.Area * s.Area * (highest - lowest));
+    link.ErrorFactor = static_cast<float>(r.Area * (s.Area * (highest - lowest) + std::max(0.0, s.Area * mean - formFactorLimit)));
     return estimate;
   }
 
-  Vector3 direction = s.Centroid - r.Centroid;
-  double distance = direction.norm();
-  if (!(distance > 0.0))
-  {
-    direction = directionSum;
-    distance = 0.0;
-  }
-  if (!(direction.norm() > 0.0))
-  {
-    direction = Vector3::UnitZ(); // coincident centroids and no direction sampled: any will do
-  }
-  direction.normalize();
+  // The direction the light arrives from (kernel-weighted over the pairs), not the centroids':
+  // for a face at the foot of a tall wall the centroid direction nearly grazes the wall, and
+  // calibrating along it would ask for an enormous vector.
+  const Vector3 centroids = s.Centroid - r.Centroid;
+  const double distance = centroids.norm();
+  Vector3 direction = lightDirection.norm() > 0.0 ? Vector3(lightDirection.normalized())
+    : distance > 0.0                                ? Vector3(centroids / distance)
+    : directionSum.norm() > 0.0                     ? Vector3(directionSum.normalized())
+                                                    : Vector3::UnitZ();
   const double facingProduct = meanNormalR.dot(direction) * -meanNormalS.dot(direction);
   // The form factor is bounded as reciprocity asks (the receiver cannot take more than the
-  // source sends); where surfaces touch the sampled mean may exceed it.
+  // source sends). A sampled mean above the bound is a sign of too few samples near a close
+  // pair: the link carries the bound, and the excess counts as error so it gets refined.
   const double kernel = std::min(mean, formFactorLimit / s.Area);
+  const double excess = mean - kernel;
   double scale2 = 0.0; // |m|^2
   const double lengthR = meanNormalR.norm(), lengthS = meanNormalS.norm();
-  if (lengthR > 0.25 && lengthS > 0.25 && facingProduct > 0.1 * lengthR * lengthS)
+  if (lengthR > 0.05 && lengthS > 0.05 && facingProduct > 0.1 * lengthR * lengthS)
   {
     // Calibrated: between the mean normals the vector delivers exactly the sampled mean, so
     // the area-weighted mean over the receiver's faces is unbiased; max(n . E, 0) then shades
     // each face by its own orientation.
     scale2 = kernel / (visibility * facingProduct);
   }
-  else if (distance > 0.0)
+  else if (distance > 0.0 && (distance > r.Radius + s.Radius || lengthS > 0.05))
   {
-    // The elements barely face each other on average (closed or folded clusters): the point
-    // form; the shading error below says how far it is from the samples.
+    // The elements barely face each other on average (neighbours on a curved surface, closed
+    // or folded clusters): the point form; the shading error below says how far it is from
+    // the samples.
+    direction = centroids / distance;
     scale2 = 1.0 / (Pi * distance * distance);
   }
-  // No face, however turned, may receive more irradiance than the source's brightest
-  // radiosity: |P| <= A max(B), so |m|^2 A <= 1 (a flat source filling the hemisphere). Without
-  // it, a closed cluster lit on one side, linked at close range, multiplies light.
-  scale2 = std::min(scale2, 1.0 / (visibility * s.Area));
+  // Otherwise a closed source overlaps the receiver in space (a box inside the room's cluster)
+  // and no single direction describes the exchange; without the bound below its power vector
+  // would be multiplied by 1 / distance^2. The link carries nothing and its error is what the
+  // samples say it should carry, so it is refined as soon as that matters.
+  // A face along m receives |m|^2 |P| from a source of power vector P, and a leaf's |P| is at
+  // most |S| max(B): |m|^2 |S| <= 1 keeps that within the source's radiosity.
+  const double sourceLength = s.NormalSum.norm();
+  if (sourceLength > 0.0)
+  {
+    scale2 = std::min(scale2, 1.0 / (visibility * sourceLength));
+  }
   link.Transport = std::sqrt(scale2) * direction;
   link.Visibility = static_cast<float>(visibility);
   // What the vector delivers at each receiver sample, by that sample's own normal (as the
@@ -224,7 +241,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     shadingError += std::abs(predicted - kernels[k]);
   }
   shadingError /= n;
-  link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError));
+  link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
   return estimate;
 }
 

@@ -268,8 +268,11 @@ void RadiositySolver::Gather()
           // sampled form factor F = SelfErrorFactor / A, along the cluster's normal and scaled
           // so the mean over its faces receives F B.
           const double selfFormFactor = r.SelfErrorFactor / r.Area;
-          const Vector3 radiosity = r.ScalarPower / r.Area;
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
+          // The radiosity the power vector carries (P = S B), as the links from it do.
+          const Vector3 radiosity = meanNormalLength > 0.0
+            ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
+            : Vector3(r.ScalarPower / r.Area);
           if (scalar)
           {
             gathered.row(0) += selfFormFactor * radiosity.transpose();
@@ -305,6 +308,21 @@ void RadiositySolver::PushPull(Index e, const Eigen::Matrix3d& above)
       {
         h = (element.TotalIrradiance.transpose() * (element.NormalSum / length)).cwiseMax(0.0);
       }
+      // The power vector follows the paper, P = S (rho max(S_hat . E, 0) + e). The scalar power
+      // judges the links from this element, so it must not vanish for a curved or closed leaf
+      // whose S is short although half of it is lit: the mean of max(n . E_hat, 0) over its
+      // faces is taken between the flat value (|S| = A) and a closed convex body's 1/4 (S = 0).
+      const double flatness = std::min(1.0, length / element.Area);
+      Vector3 lit;
+      for (int c = 0; c < 3; ++c)
+      {
+        const double magnitude = element.TotalIrradiance.col(c).norm();
+        lit[c] = flatness * h[c] + (1.0 - flatness) * 0.25 * magnitude;
+      }
+      const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
+      element.Power = element.NormalSum * b.transpose();
+      element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
+      return;
     }
     const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
     element.Power = element.NormalSum * b.transpose();

@@ -45,7 +45,8 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
   : Mesh(mesh)
   , Tree(tree)
   , Materials(materials)
-  , Volumes(tree)
+  , NodeRadius(VolumeClusterTree::NodeRadii(mesh, tree))
+  , Volumes(tree, NodeRadius)
   , MinimumArea(minimumArea)
 {
   const Index k = mesh.FaceCount();
@@ -78,8 +79,7 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
     both.Area = 2.0 * this->CumulativeArea[solverCount];
     const VolumeClusterTree::Child& top = this->Volumes.Top;
     both.Centroid = top.IsVolume ? this->Volumes.Centroid[top.Id] : tree.Centroid[top.Id];
-    both.Radius = top.IsVolume ? this->Volumes.Radius[top.Id]
-                               : (both.Centroid - tree.Box[top.Id].Center).norm() + tree.Box[top.Id].HalfExtents.norm();
+    both.Radius = top.IsVolume ? this->Volumes.Radius[top.Id] : this->NodeRadius[top.Id];
     this->SetMaterialsFromRange(both);
     this->Append(std::move(both), -1);
   }
@@ -139,8 +139,7 @@ Index TransportElements::AddFromTreeNode(Index node, Index begin, Index end, Ind
   element.Area = this->Tree.Area[node];
   element.NormalSum = side * this->Tree.NormalSum[node];
   element.Centroid = this->Tree.Centroid[node];
-  const OrientedBox& box = this->Tree.Box[node];
-  element.Radius = (element.Centroid - box.Center).norm() + box.HalfExtents.norm();
+  element.Radius = this->NodeRadius[node];
   if (element.Kind == ElementKind::Face)
   {
     element.Reflectance = this->Materials.Reflectance[node];

@@ -115,6 +115,8 @@ public:
   const TriangleMesh& Mesh;
   const FaceClusterTree& Tree;
   const SurfaceMaterials& Materials;
+  /// Bounding sphere radius of each face cluster tree node (see VolumeClusterTree::NodeRadii).
+  const LargeVector<double> NodeRadius;
   const VolumeClusterTree Volumes;
   const double MinimumArea;
   /// Unit normal of each input face (zero for degenerate faces).

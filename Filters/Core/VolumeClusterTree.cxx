@@ -5,18 +5,39 @@
 namespace fcr
 {
 
-VolumeClusterTree::VolumeClusterTree(const FaceClusterTree& tree)
+LargeVector<double> VolumeClusterTree::NodeRadii(const TriangleMesh& mesh, const FaceClusterTree& tree)
+{
+  LargeVector<double> radius(tree.NodeCount(), 0.0);
+  for (Index f = 0; f < tree.FaceCount; ++f)
+  {
+    for (const Index p : mesh.Triangles[f])
+    {
+      radius[f] = std::max(radius[f], (mesh.Points[p] - tree.Centroid[f]).norm());
+    }
+  }
+  // Merges are numbered after their children.
+  for (Index node = tree.FaceCount; node < tree.NodeCount(); ++node)
+  {
+    for (const Index child : { tree.FirstChild[node], tree.SecondChild[node] })
+    {
+      radius[node] = std::max(radius[node], (tree.Centroid[child] - tree.Centroid[node]).norm() + radius[child]);
+    }
+  }
+  return radius;
+}
+
+VolumeClusterTree::VolumeClusterTree(const FaceClusterTree& tree, const LargeVector<double>& nodeRadius)
 {
   this->SolverFaces.reserve(tree.FaceCount);
   std::vector<Index> roots = tree.Roots;
   if (!roots.empty())
   {
-    this->Top = this->Build(tree, roots, 0, roots.size());
+    this->Top = this->Build(tree, nodeRadius, roots, 0, roots.size());
   }
 }
 
-VolumeClusterTree::Child VolumeClusterTree::Build(
-  const FaceClusterTree& tree, std::vector<Index>& roots, std::size_t lo, std::size_t hi)
+VolumeClusterTree::Child VolumeClusterTree::Build(const FaceClusterTree& tree, const LargeVector<double>& nodeRadius,
+  std::vector<Index>& roots, std::size_t lo, std::size_t hi)
 {
   if (hi - lo == 1)
   {
@@ -44,16 +65,13 @@ VolumeClusterTree::Child VolumeClusterTree::Build(
     const double ca = tree.Centroid[a][axis], cb = tree.Centroid[b][axis];
     return ca < cb || (ca == cb && a < b);
   });
-  const Child first = this->Build(tree, roots, lo, mid);
-  const Child second = this->Build(tree, roots, mid, hi);
+  const Child first = this->Build(tree, nodeRadius, roots, lo, mid);
+  const Child second = this->Build(tree, nodeRadius, roots, mid, hi);
 
   auto area = [&](const Child& c) { return c.IsVolume ? this->Area[c.Id] : tree.Area[c.Id]; };
   auto normalSum = [&](const Child& c) { return c.IsVolume ? this->NormalSum[c.Id] : tree.NormalSum[c.Id]; };
   auto centroid = [&](const Child& c) { return c.IsVolume ? this->Centroid[c.Id] : tree.Centroid[c.Id]; };
-  auto radius = [&](const Child& c) {
-    return c.IsVolume ? this->Radius[c.Id]
-                      : (tree.Centroid[c.Id] - tree.Box[c.Id].Center).norm() + tree.Box[c.Id].HalfExtents.norm();
-  };
+  auto radius = [&](const Child& c) { return c.IsVolume ? this->Radius[c.Id] : nodeRadius[c.Id]; };
   const double a = area(first) + area(second);
   Child node;
   node.IsVolume = true;

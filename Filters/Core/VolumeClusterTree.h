@@ -25,7 +25,12 @@ public:
   };
 
   /// Built by splitting the roots at the median of their centroids along the widest axis.
-  explicit VolumeClusterTree(const FaceClusterTree& tree);
+  /// `nodeRadius` bounds each face cluster tree node by a sphere around its centroid.
+  VolumeClusterTree(const FaceClusterTree& tree, const LargeVector<double>& nodeRadius);
+
+  /// A sphere around each node's centroid holding all its faces, built bottom-up from the
+  /// faces' corners (tighter than the oriented boxes, which grow with each level).
+  static LargeVector<double> NodeRadii(const TriangleMesh& mesh, const FaceClusterTree& tree);
 
   /// The whole scene: a volume cluster, or the single root when the mesh is one piece.
   Child Top;
@@ -44,7 +49,8 @@ public:
   Index NodeCount() const { return static_cast<Index>(this->Area.size()); }
 
 private:
-  Child Build(const FaceClusterTree& tree, std::vector<Index>& roots, std::size_t lo, std::size_t hi);
+  Child Build(const FaceClusterTree& tree, const LargeVector<double>& nodeRadius, std::vector<Index>& roots,
+    std::size_t lo, std::size_t hi);
 };
 
 } // namespace fcr

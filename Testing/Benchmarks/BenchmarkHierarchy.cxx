@@ -8,6 +8,7 @@
 // The mesh is a closed torus with bumps (ridges in two directions), so clustering meets
 // curvature everywhere and no flat region makes it easy.
 
+#include "BenchmarkSupport.h"
 #include "vtkFaceClusterHierarchy.h"
 
 #include "vtkCellArray.h"
@@ -17,9 +18,6 @@
 #include "vtkPolyData.h"
 #include "vtkQuadricDecimation.h"
 #include "vtkSmartPointer.h"
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -75,21 +73,6 @@ vtkSmartPointer<vtkPolyData> BumpyTorus(long faces)
   return mesh;
 }
 
-/// A line of /proc/self/status in kB (VmRSS, VmHWM).
-long StatusKilobytes(const char* key)
-{
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-  {
-    if (line.rfind(key, 0) == 0)
-    {
-      return std::atol(line.c_str() + std::strlen(key) + 1);
-    }
-  }
-  return -1;
-}
-
 struct Measurement
 {
   double Seconds = 0.0;
@@ -99,62 +82,39 @@ struct Measurement
   long OutputCells = 0;
 };
 
-/// Runs one measurement in a child process and reads the result back through a pipe.
+/// One measurement, in a child process of its own.
 Measurement InChild(long faces, bool decimation)
 {
-  int channel[2];
-  if (pipe(channel) != 0)
-  {
-    std::perror("pipe");
-    std::exit(1);
-  }
-  const pid_t pid = fork();
-  if (pid == 0)
-  {
-    close(channel[0]);
-    Measurement m;
-    vtkSmartPointer<vtkPolyData> mesh = BumpyTorus(faces);
-    m.Faces = mesh->GetNumberOfCells();
-    const long before = StatusKilobytes("VmRSS:");
-    const auto start = std::chrono::steady_clock::now();
-    if (decimation)
-    {
-      vtkNew<vtkQuadricDecimation> decimate;
-      decimate->SetInputData(mesh);
-      decimate->SetTargetReduction(0.99);
-      decimate->Update();
-      m.OutputCells = decimate->GetOutput()->GetNumberOfCells();
-    }
-    else
-    {
-      vtkNew<vtkFaceClusterHierarchy> hierarchy;
-      hierarchy->SetInputData(mesh);
-      hierarchy->Update();
-      vtkDataArray* topology = hierarchy->GetOutput()->GetFieldData()->GetArray("FaceClusterHierarchyTopology");
-      m.OutputCells = topology ? topology->GetNumberOfTuples() : 0;
-    }
-    m.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const long peak = StatusKilobytes("VmHWM:");
-    m.PeakMiB = peak / 1024.0;
-    m.IncreaseMiB = (peak - before) / 1024.0;
-    if (write(channel[1], &m, sizeof m) != sizeof m)
-    {
-      _exit(1);
-    }
-    _exit(0);
-  }
-  close(channel[1]);
-  Measurement m;
-  const ssize_t got = read(channel[0], &m, sizeof m);
-  close(channel[0]);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  if (got != sizeof m || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-  {
-    std::fprintf(stderr, "measurement failed (%ld faces, %s)\n", faces, decimation ? "decimation" : "hierarchy");
-    std::exit(1);
-  }
-  return m;
+  return benchmark::InChild<Measurement>(
+    [&]() {
+      Measurement m;
+      vtkSmartPointer<vtkPolyData> mesh = BumpyTorus(faces);
+      m.Faces = mesh->GetNumberOfCells();
+      const long before = benchmark::StatusKilobytes("VmRSS:");
+      const auto start = std::chrono::steady_clock::now();
+      if (decimation)
+      {
+        vtkNew<vtkQuadricDecimation> decimate;
+        decimate->SetInputData(mesh);
+        decimate->SetTargetReduction(0.99);
+        decimate->Update();
+        m.OutputCells = decimate->GetOutput()->GetNumberOfCells();
+      }
+      else
+      {
+        vtkNew<vtkFaceClusterHierarchy> hierarchy;
+        hierarchy->SetInputData(mesh);
+        hierarchy->Update();
+        vtkDataArray* topology = hierarchy->GetOutput()->GetFieldData()->GetArray("FaceClusterHierarchyTopology");
+        m.OutputCells = topology ? topology->GetNumberOfTuples() : 0;
+      }
+      m.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const long peak = benchmark::StatusKilobytes("VmHWM:");
+      m.PeakMiB = peak / 1024.0;
+      m.IncreaseMiB = (peak - before) / 1024.0;
+      return m;
+    },
+    std::to_string(faces) + " faces, " + (decimation ? "decimation" : "hierarchy"));
 }
 
 /// A result that is not what the filter should give fails the benchmark (and its ctest smoke run).
@@ -170,11 +130,6 @@ void Validate(const Measurement& m, bool decimation)
   }
 }
 
-Measurement Median(std::vector<Measurement> runs)
-{
-  std::sort(runs.begin(), runs.end(), [](const Measurement& a, const Measurement& b) { return a.Seconds < b.Seconds; });
-  return runs[runs.size() / 2];
-}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -187,13 +142,7 @@ int main(int argc, char* argv[])
     const std::string arg = argv[i];
     if (arg == "--faces" && i + 1 < argc)
     {
-      sizes.clear();
-      std::stringstream list(argv[++i]);
-      std::string item;
-      while (std::getline(list, item, ','))
-      {
-        sizes.push_back(std::atol(item.c_str()));
-      }
+      sizes = benchmark::NumberList(argv[++i]);
     }
     else if (arg == "--runs" && i + 1 < argc)
     {
@@ -227,7 +176,7 @@ int main(int argc, char* argv[])
         Validate(theirs.back(), true);
       }
     }
-    const Measurement h = Median(ours);
+    const Measurement h = benchmark::Median(ours);
     const double perFaceLog = h.Seconds / (double(h.Faces) * std::log2(double(h.Faces)));
     if (firstPerFaceLog == 0.0)
     {
@@ -236,7 +185,7 @@ int main(int argc, char* argv[])
     std::printf("%10ld | %-26s %9.2f %10.0f (+%6.0f) |", h.Faces, "", h.Seconds, h.PeakMiB, h.IncreaseMiB);
     if (decimation)
     {
-      const Measurement q = Median(theirs);
+      const Measurement q = benchmark::Median(theirs);
       std::printf(" %-26s %9.2f %10.0f (+%6.0f) | %7.1fx", "", q.Seconds, q.PeakMiB, q.IncreaseMiB, q.Seconds / h.Seconds);
     }
     std::printf("   s/(k log2 k) relative to the first size: %.2f\n", perFaceLog / firstPerFaceLog);
