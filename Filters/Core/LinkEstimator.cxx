@@ -62,8 +62,16 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   const int n = this->Samples;
   std::array<Vector3, MaximumSamples> x, nx, y, ny;
   std::array<int, MaximumSamples> order;
-  this->Elements.Sample(receiver, n, Hash(this->Seed, receiver, source, 0), x.data(), nx.data());
-  this->Elements.Sample(source, n, Hash(this->Seed, receiver, source, 1), y.data(), ny.data());
+  // Each element's own samples, paired differently for every link.
+  const Eigen::Vector3f *rp = this->Elements.SamplePoints(receiver), *rn = this->Elements.SampleNormals(receiver);
+  const Eigen::Vector3f *sp = this->Elements.SamplePoints(source), *sn = this->Elements.SampleNormals(source);
+  for (int k = 0; k < n; ++k)
+  {
+    x[k] = rp[k].cast<double>();
+    nx[k] = rn[k].cast<double>();
+    y[k] = sp[k].cast<double>();
+    ny[k] = sn[k].cast<double>();
+  }
   Pairing(n, Hash(this->Seed, receiver, source, 2), order);
 
   const TransportElement& r = this->Elements[receiver];

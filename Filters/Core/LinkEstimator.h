@@ -23,6 +23,7 @@ class LinkEstimator
 public:
   static constexpr int MaximumSamples = 256;
 
+  /// `elements` must carry `samples` sample points per element.
   LinkEstimator(const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode,
     std::uint64_t seed);
 

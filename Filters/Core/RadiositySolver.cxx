@@ -447,10 +447,11 @@ bool RadiositySolver::Solve(const Progress& progress)
   const int sides = this->Settings.TwoSided ? 2 : 1;
   this->Stats.EmittedPower = sides * emitted;
   this->Threshold = this->Settings.Epsilon * this->Stats.EmittedPower;
-  this->Hierarchy = std::make_unique<TransportElements>(
-    this->Mesh, this->Tree, this->Materials, this->Settings.MinimumAreaFraction * totalArea, this->Settings.TwoSided);
-  this->Estimator = std::make_unique<LinkEstimator>(
-    *this->Hierarchy, this->Rays, this->Settings.SamplesPerLink, this->Settings.Mode, this->Settings.Seed);
+  const int samples = std::clamp(this->Settings.SamplesPerLink, 1, LinkEstimator::MaximumSamples);
+  this->Hierarchy = std::make_unique<TransportElements>(this->Mesh, this->Tree, this->Materials,
+    this->Settings.MinimumAreaFraction * totalArea, this->Settings.TwoSided, samples, this->Settings.Seed);
+  this->Estimator =
+    std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed);
   TransportElements& elements = *this->Hierarchy;
   switch (elements[TransportElements::Root].Kind)
   {

@@ -41,13 +41,15 @@ Vector3 PointOnTriangle(const Vector3& a, const Vector3& b, const Vector3& c, do
 } // namespace
 
 TransportElements::TransportElements(const TriangleMesh& mesh, const FaceClusterTree& tree,
-  const SurfaceMaterials& materials, double minimumArea, bool twoSided)
-  : Mesh(mesh)
+  const SurfaceMaterials& materials, double minimumArea, bool twoSided, int samplesPerElement, std::uint64_t seed)
+  : SamplesPerElement(std::max(1, samplesPerElement))
+  , Mesh(mesh)
   , Tree(tree)
   , Materials(materials)
   , NodeRadius(VolumeClusterTree::NodeRadii(mesh, tree))
   , Volumes(tree, NodeRadius)
   , MinimumArea(minimumArea)
+  , SampleSeed(seed)
 {
   const Index k = mesh.FaceCount();
   this->FaceNormals.resize(k);
@@ -94,7 +96,16 @@ Index TransportElements::Append(TransportElement&& element, Index parent)
   element.Parent = parent;
   element.Level = parent >= 0 ? static_cast<std::uint16_t>(this->Elements[parent].Level + 1) : 0;
   this->Elements.push_back(std::move(element));
-  return this->Count() - 1;
+  const Index e = this->Count() - 1;
+  std::vector<Vector3> points(this->SamplesPerElement), normals(this->SamplesPerElement);
+  std::uint64_t state = this->SampleSeed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(e + 1));
+  this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data());
+  for (int k = 0; k < this->SamplesPerElement; ++k)
+  {
+    this->Points.push_back(points[k].cast<float>());
+    this->Normals.push_back(normals[k].cast<float>());
+  }
+  return e;
 }
 
 void TransportElements::SetMaterialsFromRange(TransportElement& element) const

@@ -93,8 +93,10 @@ class TransportElements
 public:
   /// `minimumArea`: faces and sub-faces no larger are not split. All referenced objects must
   /// outlive this one.
+  /// Every element gets `samplesPerElement` sample points when it is created (scrambled by
+  /// `seed`), which all its links share.
   TransportElements(const TriangleMesh& mesh, const FaceClusterTree& tree, const SurfaceMaterials& materials,
-    double minimumArea, bool twoSided);
+    double minimumArea, bool twoSided, int samplesPerElement = 16, std::uint64_t seed = 1);
 
   Index Count() const { return static_cast<Index>(this->Elements.size()); }
   TransportElement& operator[](Index e) { return this->Elements[e]; }
@@ -108,6 +110,13 @@ public:
   /// `count` points on the element, distributed by area (stratified, scrambled by `seed`), with
   /// the normal of the face each lies on (times the element's side).
   void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals) const;
+
+  /// The element's own sample points and their normals (SamplesPerElement of each), fixed when
+  /// it was created: sampling a big cluster walks cold memory (its faces by area), so each
+  /// element does it once, not once per link. Valid until the next element is created.
+  const Eigen::Vector3f* SamplePoints(Index e) const { return this->Points.data() + e * this->SamplesPerElement; }
+  const Eigen::Vector3f* SampleNormals(Index e) const { return this->Normals.data() + e * this->SamplesPerElement; }
+  const int SamplesPerElement;
 
   /// The corners of a face or sub-face element.
   std::array<Vector3, 3> Corners(Index e) const;
@@ -132,6 +141,9 @@ private:
   Index Append(TransportElement&& element, Index parent);
 
   std::deque<TransportElement> Elements;
+  const std::uint64_t SampleSeed;
+  LargeVector<Eigen::Vector3f> Points;
+  LargeVector<Eigen::Vector3f> Normals;
   std::deque<std::array<Vector3, 3>> SubTriangles;
   /// Per solver position: running sums of A rho and A e.
   LargeVector<Vector3> CumulativeReflectedArea;

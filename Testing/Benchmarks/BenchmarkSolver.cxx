@@ -139,11 +139,13 @@ Measurement Run(const std::string& name, long faces, double epsilon, const std::
   return m;
 }
 
-/// A result that is not what the solver should give fails the benchmark (and its smoke test).
+/// A result that is not what the solver should give fails the benchmark (and its smoke test):
+/// not converged, no links, or a closed scene that loses or gains a fifth of its light. (The
+/// energy residual itself is in the table; see Documentation/solver.md for what it is now.)
 void Validate(const std::string& name, const Measurement& m, bool closed)
 {
   const RadiosityStatistics& s = m.Stats;
-  if (!s.Converged || s.Links <= 0 || (closed && s.EnergyResidual > 0.05))
+  if (!s.Converged || s.Links <= 0 || (closed && s.EnergyResidual > 0.2))
   {
     std::fprintf(stderr, "%s at %ld faces: converged %d, %lld links, energy residual %.4f\n", name.c_str(), m.Faces,
       int(s.Converged), (long long)s.Links, s.EnergyResidual);

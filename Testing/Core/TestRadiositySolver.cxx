@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 using namespace fcr;
 using namespace fcr::fixtures;
@@ -31,6 +33,14 @@ TriangleMesh InwardSphere(int subdivisions)
 
 /// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
 /// that casts shadows: a closed scene with corners, contact-free occlusion and colour.
+/// Prints a measured error with the solve's size, so the test log keeps the numbers.
+void Measured(const char* what, double value, const RadiositySolver& solver)
+{
+  const RadiosityStatistics& s = solver.Statistics();
+  std::printf("[ measured ] %s %.5f (%lld leaves, %lld links, %.2f s refine)\n", what, value, (long long)s.LeafElements,
+    (long long)s.Links, s.RefineSeconds);
+}
+
 SolvedScene Room(int n)
 {
   TriangleMesh room = Cube(n);
@@ -73,6 +83,7 @@ TEST(RadiositySolver, ClosedFurnaceIsUniformEverywhere)
       worst = std::max(worst, std::abs(solver.Radiosity[f][c] / 2.0 - 1.0));
     }
   }
+  Measured("furnace: worst face relative error", worst, solver);
   EXPECT_LT(worst, 0.005) << "worst relative error of a face";
   EXPECT_LT(solver.Statistics().EnergyResidual, 0.005);
   EXPECT_TRUE(solver.Statistics().Converged);
@@ -102,6 +113,7 @@ TEST(RadiositySolver, SpherePropertyWithAnEmittingCap)
     meanError += std::abs(solver.Radiosity[f][0] / expected - 1.0);
   }
   meanError /= scene.Mesh.FaceCount();
+  Measured("sphere with a cap: per-face mean relative error", meanError, solver);
   EXPECT_LT(meanError, 0.02) << "per-face mean relative error";
   EXPECT_LT(solver.Statistics().EnergyResidual, 0.005);
   EXPECT_EQ(solver.Elements()[TransportElements::Root].Kind, ElementKind::FaceCluster) << "one piece, no volume cluster";
@@ -134,8 +146,16 @@ TEST(RadiositySolver, DirectLightUnderACoaxialDisk)
     {
       scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
     }
-    const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-5));
+    // The receiver takes a tiny share of the lamp's power, and the link error is judged
+    // against the whole scene's: a small epsilon for 1% on it.
+    const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-7));
     const double formFactor = analytic::PointToCoaxialDisk(std::sqrt(lampArea / M_PI), h);
+    double worst = 0.0;
+    for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
+    {
+      worst = std::max(worst, std::abs(solver.Irradiance[f][0] / (scene.Materials.Emission[0][0] * formFactor) - 1.0));
+    }
+    Measured(("coaxial disk, h = " + std::to_string(h) + ": worst irradiance relative error").c_str(), worst, solver);
     for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
     {
       for (int c = 0; c < 3; ++c)
@@ -153,6 +173,7 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
   SolvedScene scene = Room(8);
   const RadiositySolver& solver = scene.Solve(WithEpsilon(3e-6));
   const RadiosityStatistics& stats = solver.Statistics();
+  Measured("closed room: energy residual", stats.EnergyResidual, solver);
   EXPECT_GT(stats.EmittedPower, 0.0);
   EXPECT_LT(stats.EnergyResidual, 0.005) << "absorbed " << stats.AbsorbedPower << " emitted " << stats.EmittedPower;
   EXPECT_TRUE(stats.Converged);
@@ -236,6 +257,7 @@ TEST(RadiositySolver, VectorTransferShadesCurvedClustersScalarTransferFacetsThem
     return sum / weight;
   };
   const double vector = error(TransferMode::Vector), scalar = error(TransferMode::Scalar);
+  std::printf("[ measured ] sphere under a lamp: irradiance L1 relative error vector %.4f, scalar %.4f\n", vector, scalar);
   EXPECT_LT(vector, 0.05);
   EXPECT_GT(scalar, 2.0 * vector);
 }
