@@ -474,8 +474,17 @@ bool RadiositySolver::Solve(const Progress& progress)
     reported = std::max(reported, std::min(fraction, 0.95));
     return !progress || progress(reported);
   };
-  // Refine's own calls (-1) only ask whether to go on.
-  const Progress refineProgress = [&](double) { return !progress || progress(reported); };
+  // Refine calls back after every generation of new links. The first pass, before any light
+  // has moved, is the longest and its length unknown: let the bar creep towards one half.
+  int generations = 0;
+  const Progress refineProgress = [&](double) {
+    ++generations;
+    if (this->Stats.Iterations == 0)
+    {
+      reported = std::max(reported, 0.5 * (1.0 - std::exp(-generations / 30.0)));
+    }
+    return !progress || progress(reported);
+  };
 
   // One gather per refinement pass: a link accepted while its source was still dark must be
   // re-examined as soon as light reaches the source, before it carries much of it.

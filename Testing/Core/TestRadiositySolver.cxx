@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -324,6 +325,12 @@ TEST(RadiositySolver, ProgressRisesToOneAndAbortStops)
   ASSERT_FALSE(seen.empty());
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_EQ(seen.back(), 1.0);
+  // The bar moves during the solve, not only at its end (the first refinement pass included).
+  std::vector<double> distinct = seen;
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+  EXPECT_GE(distinct.size(), 8u);
+  EXPECT_GT(*std::upper_bound(seen.begin(), seen.end(), 0.0), 0.0);
+  EXPECT_LT(*std::upper_bound(seen.begin(), seen.end(), 0.0), 0.2) << "the first pass shows progress";
 
   int calls = 0;
   RadiositySolver aborted(scene.Mesh, scene.Tree, scene.Materials, *scene.Rays, WithEpsilon(1e-4));
