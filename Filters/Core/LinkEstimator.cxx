@@ -236,19 +236,18 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   link.Transport = std::sqrt(scale2) * direction;
   link.Visibility = static_cast<float>(visibility);
   // What the vector delivers at each receiver sample, by that sample's own normal (as the
-  // post-processing will shade it), against the sampled kernel there: the shading error of
-  // the vector form over a curved or folded receiver. A cluster sums its links' vectors before
-  // any face clips them, so there a negative share (light from behind a face) cancels light
-  // from other links and counts as error; a flat receiver clips each link as it gathers.
+  // post-processing will shade it, clipped), against the sampled kernel there: the shading
+  // error of the vector form over a curved or folded receiver.
   const double sourceTerm = std::max(0.0, -meanNormalS.dot(link.Transport));
   double shadingError = 0.0;
   for (int k = 0; k < n; ++k)
   {
     const double cosine = nx[k].dot(link.Transport);
-    const double predicted = visibility * (r.IsCluster() ? cosine : std::max(0.0, cosine)) * sourceTerm;
+    const double predicted = visibility * std::max(0.0, cosine) * sourceTerm;
     shadingError += std::abs(predicted - kernels[k]);
   }
   shadingError /= n;
+
   link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
   return estimate;
 }

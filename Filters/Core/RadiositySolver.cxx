@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cmath>
 
 namespace fcr
@@ -97,7 +98,8 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
     return false;
   }
   // Split the larger element; where it may not be split, the other.
-  if (splitReceiver && (!splitSource || elements[receiver].Area >= elements[link.Source].Area))
+  const bool receiverFirst = elements[receiver].Area >= elements[link.Source].Area;
+  if (splitReceiver && (!splitSource || receiverFirst))
   {
     this->OpenWithEstimate(receiver);
     const TransportElement& r = elements[receiver];
@@ -233,7 +235,7 @@ void RadiositySolver::Gather()
       for (std::int64_t e = begin; e < end; ++e)
       {
         TransportElement& r = elements[e];
-        Eigen::Matrix3d gathered = Eigen::Matrix3d::Zero();
+        DirectionalIrradiance gathered;
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
         for (const TransportLink& link : r.Links)
@@ -244,7 +246,7 @@ void RadiositySolver::Gather()
             // Transport[0] is the form factor; row 0 carries the scalar irradiance.
             if (s.Area > 0.0)
             {
-              gathered.row(0) += (link.Transport[0] / s.Area) * s.ScalarPower.transpose();
+              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * s.ScalarPower.transpose()).cast<float>();
             }
             continue;
           }
@@ -253,14 +255,8 @@ void RadiositySolver::Gather()
           {
             continue; // the source lies behind this flat receiver
           }
-          for (int c = 0; c < 3; ++c)
-          {
-            const double toward = -m.dot(s.Power.col(c));
-            if (toward > 0.0)
-            {
-              gathered.col(c) += (link.Visibility * toward) * m;
-            }
-          }
+          const Vector3 toward = (-(s.Power.transpose() * m)).cwiseMax(0.0);
+          gathered.Add(m, link.Visibility * toward);
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
         {
@@ -275,12 +271,11 @@ void RadiositySolver::Gather()
             : Vector3(r.ScalarPower / r.Area);
           if (scalar)
           {
-            gathered.row(0) += selfFormFactor * radiosity.transpose();
+            gathered.Vectors[0].row(0) += (selfFormFactor * radiosity.transpose()).cast<float>();
           }
           else if (meanNormalLength > 0.05)
           {
-            const Vector3 direction = r.NormalSum.normalized();
-            gathered += (selfFormFactor / meanNormalLength) * direction * radiosity.transpose();
+            gathered.Add(r.NormalSum.normalized(), (selfFormFactor / meanNormalLength) * radiosity);
           }
         }
         r.Irradiance = gathered;
@@ -289,36 +284,32 @@ void RadiositySolver::Gather()
     this->Settings.ThreadCount, 256);
 }
 
-void RadiositySolver::PushPull(Index e, const Eigen::Matrix3d& above)
+void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
 {
   TransportElements& elements = *this->Hierarchy;
   TransportElement& element = elements[e];
-  element.TotalIrradiance = element.Irradiance + above;
+  DirectionalIrradiance total = above;
+  total += element.Irradiance;
   if (element.IsLeaf())
   {
     Vector3 h = Vector3::Zero();
     if (this->Settings.Mode == TransferMode::Scalar)
     {
-      h = element.TotalIrradiance.row(0).transpose();
+      h = total.Vectors[0].row(0).transpose().cast<double>();
     }
     else if (element.Area > 0.0)
     {
       const double length = element.NormalSum.norm();
       if (length > 0.0)
       {
-        h = (element.TotalIrradiance.transpose() * (element.NormalSum / length)).cwiseMax(0.0);
+        h = total.Received(element.NormalSum / length);
       }
       // The power vector follows the paper, P = S (rho max(S_hat . E, 0) + e). The scalar power
       // judges the links from this element, so it must not vanish for a curved or closed leaf
       // whose S is short although half of it is lit: the mean of max(n . E_hat, 0) over its
       // faces is taken between the flat value (|S| = A) and a closed convex body's 1/4 (S = 0).
       const double flatness = std::min(1.0, length / element.Area);
-      Vector3 lit;
-      for (int c = 0; c < 3; ++c)
-      {
-        const double magnitude = element.TotalIrradiance.col(c).norm();
-        lit[c] = flatness * h[c] + (1.0 - flatness) * 0.25 * magnitude;
-      }
+      const Vector3 lit = flatness * h + (1.0 - flatness) * 0.25 * total.Magnitude();
       const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
@@ -331,7 +322,6 @@ void RadiositySolver::PushPull(Index e, const Eigen::Matrix3d& above)
   }
   Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
   Vector3 scalarPower = Vector3::Zero();
-  const Eigen::Matrix3d total = element.TotalIrradiance;
   for (int i = 0; i < element.ChildCount; ++i)
   {
     const Index child = element.FirstChild + i;
@@ -356,22 +346,36 @@ void RadiositySolver::PostProcess()
     this->RadiosityBack.assign(k, Vector3::Zero());
     this->IrradianceBack.assign(k, Vector3::Zero());
   }
-  auto irradianceAt = [&](const TransportElement& leaf, const Vector3& normal) -> Vector3 {
+  auto irradianceAt = [&](const DirectionalIrradiance& total, const Vector3& normal) -> Vector3 {
     if (scalar)
     {
-      return leaf.TotalIrradiance.row(0).transpose();
+      return total.Vectors[0].row(0).transpose().cast<double>();
     }
-    return (leaf.TotalIrradiance.transpose() * normal).cwiseMax(0.0);
+    return total.Received(normal);
   };
 
-  std::vector<Index> leaves, subFaceLeaves;
-  for (Index e = 0; e < elements.Count(); ++e)
+  // The leaves, each with the irradiance of its own links and all its ancestors'.
+  struct LitLeaf
   {
-    if (elements[e].IsLeaf())
+    Index Element;
+    DirectionalIrradiance Total;
+  };
+  std::vector<LitLeaf> leaves, subFaceLeaves;
+  std::function<void(Index, const DirectionalIrradiance&)> collect = [&](Index e, const DirectionalIrradiance& above) {
+    DirectionalIrradiance total = above;
+    total += elements[e].Irradiance;
+    const TransportElement& element = elements[e];
+    if (element.IsLeaf())
     {
-      (elements[e].Kind == ElementKind::SubFace ? subFaceLeaves : leaves).push_back(e);
+      (element.Kind == ElementKind::SubFace ? subFaceLeaves : leaves).push_back({ e, total });
+      return;
     }
-  }
+    for (int i = 0; i < element.ChildCount; ++i)
+    {
+      collect(element.FirstChild + i, total);
+    }
+  };
+  collect(TransportElements::Root, DirectionalIrradiance());
   this->Stats.LeafElements = static_cast<std::int64_t>(leaves.size() + subFaceLeaves.size());
 
   // Clusters and faces: every input face below the leaf takes the leaf's irradiance vector
@@ -381,22 +385,22 @@ void RadiositySolver::PostProcess()
     [&](std::int64_t begin, std::int64_t end) {
       for (std::int64_t i = begin; i < end; ++i)
       {
-        const TransportElement& leaf = elements[leaves[i]];
+        const TransportElement& leaf = elements[leaves[i].Element];
         LargeVector<Vector3>& b = leaf.Side > 0 ? this->Radiosity : this->RadiosityBack;
         LargeVector<Vector3>& h = leaf.Side > 0 ? this->Irradiance : this->IrradianceBack;
         for (Index s = leaf.Begin; s < leaf.End; ++s)
         {
           const Index f = elements.Volumes.SolverFaces[s];
-          h[f] = irradianceAt(leaf, leaf.Side * elements.FaceNormals[f]);
+          h[f] = irradianceAt(leaves[i].Total, leaf.Side * elements.FaceNormals[f]);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
       }
     },
     this->Settings.ThreadCount, 64);
   // Sub-faces: a face refined below its own level gets the area-weighted mean of its pieces.
-  for (const Index e : subFaceLeaves)
+  for (const LitLeaf& lit : subFaceLeaves)
   {
-    const TransportElement& leaf = elements[e];
+    const TransportElement& leaf = elements[lit.Element];
     const Index f = leaf.Node;
     const double area = this->Mesh.Area(f);
     if (!(area > 0.0))
@@ -404,7 +408,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = irradianceAt(leaf, leaf.Side * elements.FaceNormals[f]);
+    const Vector3 h = irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] +=
       weight * Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
@@ -460,7 +464,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     case ElementKind::Face: ++this->Stats.FaceElements; break;
     default: break;
   }
-  this->PushPull(TransportElements::Root, Eigen::Matrix3d::Zero());
+  this->PushPull(TransportElements::Root, DirectionalIrradiance());
   if (elements[TransportElements::Root].IsCluster())
   {
     elements[TransportElements::Root].SelfErrorFactor =
@@ -503,7 +507,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Gather();
     this->Stats.GatherSeconds += SecondsSince(start);
     start = Clock::now();
-    this->PushPull(TransportElements::Root, Eigen::Matrix3d::Zero());
+    this->PushPull(TransportElements::Root, DirectionalIrradiance());
     this->Stats.PushPullSeconds += SecondsSince(start);
     ++this->Stats.Iterations;
     const double updated = elements[TransportElements::Root].ScalarPower.sum();

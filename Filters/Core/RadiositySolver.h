@@ -61,7 +61,7 @@ private:
   bool DecideSelf(Index element, std::vector<Pending>& next);
   void OpenWithEstimate(Index e);
   void Gather();
-  void PushPull(Index e, const Eigen::Matrix3d& above);
+  void PushPull(Index e, const DirectionalIrradiance& above);
   void PostProcess();
 
   const TriangleMesh& Mesh;

@@ -5,6 +5,7 @@
 /// regular 4-way sub-faces below them. Elements exist only once refinement opens their parent,
 /// so memory follows the lighting, not the polygon count.
 
+#include "DirectionalIrradiance.h"
 #include "FaceClusterTree.h"
 #include "VolumeClusterTree.h"
 
@@ -73,10 +74,9 @@ struct TransportElement
   Vector3 Reflectance = Vector3::Zero(); ///< area-weighted mean
   Vector3 Emission = Vector3::Zero();    ///< area-weighted mean
 
-  /// Irradiance vectors (columns: colour channels) gathered over this element's own links.
-  Eigen::Matrix3d Irradiance = Eigen::Matrix3d::Zero();
-  /// Irradiance from this element's links and all its ancestors' (set by push-pull).
-  Eigen::Matrix3d TotalIrradiance = Eigen::Matrix3d::Zero();
+  /// Irradiance gathered over this element's own links, by direction class. What reaches its
+  /// faces adds its ancestors' (push-pull and post-processing carry that down).
+  DirectionalIrradiance Irradiance;
   /// Power vectors P (columns: colour channels), pulled up by summation.
   Eigen::Matrix3d Power = Eigen::Matrix3d::Zero();
   /// Scalar power sum A B per channel, for the error estimates.

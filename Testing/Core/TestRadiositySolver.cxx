@@ -3,6 +3,7 @@
 // behaviour users rely on (determinism, abort, progress, two sides, scalar transfer).
 #include "AnalyticFormFactors.h"
 #include "MeshFixtures.h"
+#include "PointTriangleFormFactor.h"
 #include "SolverFixtures.h"
 
 #include <gtest/gtest.h>
@@ -226,9 +227,8 @@ TEST(RadiositySolver, SolveCostFollowsTheLightingNotThePolygonCount)
 
 TEST(RadiositySolver, VectorTransferShadesCurvedClustersScalarTransferFacetsThem)
 {
-  // An outward sphere under a distant bright plane: the exact irradiance follows the cosine
-  // to the light. Coarse links over curved clusters keep that shading in vector mode and
-  // lose it in scalar mode (the paper's figure 7c).
+  // An outward sphere under a distant bright plane. Coarse links over curved clusters keep the
+  // shading of its faces in vector mode and lose it in scalar mode (the paper's figure 7c).
   TriangleMesh mesh = IcoSphere(4, 0.2);
   const Index sphereFaces = mesh.FaceCount();
   Append(mesh, Grid(8, 40.0, 0.0), Vector3(-20.0, -20.0, 30.0));
@@ -244,14 +244,22 @@ TEST(RadiositySolver, VectorTransferShadesCurvedClustersScalarTransferFacetsThem
     scene.Materials.Emission[f] = Vector3::Constant(1.0);
   }
   auto error = [&](TransferMode mode) {
-    RadiositySettings settings = WithEpsilon(1e-5);
+    RadiositySettings settings = WithEpsilon(1e-6);
     settings.Mode = mode;
     const RadiositySolver& solver = scene.Solve(settings);
     double sum = 0.0, weight = 0.0;
     for (Index f = 0; f < sphereFaces; ++f)
     {
+      // Exact: the point-to-triangle form factors from the face's centre to the lamp's
+      // triangles, clipped at the face's tangent plane (the convex sphere shadows nothing else).
       const Vector3 n = scene.Mesh.DoubleAreaNormal(f).normalized();
-      const double expected = std::max(0.0, n.z()) * analytic::PointToCoaxialDisk(std::sqrt(1600.0 / M_PI), 30.0);
+      const Vector3 x = scene.FaceCentroid(f);
+      double expected = 0.0;
+      for (Index g = sphereFaces; g < scene.Mesh.FaceCount(); ++g)
+      {
+        const Triangle& t = scene.Mesh.Triangles[g];
+        expected += PointTriangleFormFactor(x, n, scene.Mesh.Points[t[0]], scene.Mesh.Points[t[1]], scene.Mesh.Points[t[2]]);
+      }
       sum += scene.Mesh.Area(f) * std::abs(solver.Irradiance[f][0] - expected);
       weight += scene.Mesh.Area(f) * expected;
     }
@@ -259,8 +267,8 @@ TEST(RadiositySolver, VectorTransferShadesCurvedClustersScalarTransferFacetsThem
   };
   const double vector = error(TransferMode::Vector), scalar = error(TransferMode::Scalar);
   std::printf("[ measured ] sphere under a lamp: irradiance L1 relative error vector %.4f, scalar %.4f\n", vector, scalar);
-  EXPECT_LT(vector, 0.05);
-  EXPECT_GT(scalar, 2.0 * vector);
+  EXPECT_LT(vector, 0.07);
+  EXPECT_GT(scalar, 5.0 * vector);
 }
 
 TEST(RadiositySolver, TwoSidedFacesReceiveOnBothSides)
