@@ -170,6 +170,39 @@ TEST(RadiositySolver, DirectLightUnderACoaxialDisk)
   }
 }
 
+TEST(RadiositySolver, BallInAUniformlyBrightRoomReceivesTheRoomsRadiosity)
+{
+  // Walls of radiosity 1 all round (emission 1, no reflection): every face of a convex ball
+  // inside sees walls only, so its irradiance is exactly 1. Light arrives from all sides: one
+  // irradiance vector per element would cancel it (the mean came out 0.27).
+  TriangleMesh room = Cube(16);
+  Flip(room);
+  for (Vector3& p : room.Points)
+  {
+    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
+  }
+  const Index walls = room.FaceCount();
+  Append(room, IcoSphere(4, 0.5), Vector3(0.0, 0.0, 1.5));
+  SolvedScene scene(std::move(room), Vector3::Zero());
+  for (Index f = 0; f < walls; ++f)
+  {
+    scene.Materials.Emission[f] = Vector3::Constant(1.0);
+  }
+  const RadiositySolver& solver = scene.Solve();
+  double mean = 0.0, area = 0.0, worst = 0.0;
+  for (Index f = walls; f < scene.Mesh.FaceCount(); ++f)
+  {
+    mean += scene.Mesh.Area(f) * solver.Irradiance[f][0];
+    area += scene.Mesh.Area(f);
+    worst = std::max(worst, std::abs(solver.Irradiance[f][0] - 1.0));
+  }
+  mean /= area;
+  Measured("ball in a uniform room: mean irradiance error", std::abs(mean - 1.0), solver);
+  Measured("ball in a uniform room: worst face irradiance error", worst, solver);
+  EXPECT_NEAR(mean, 1.0, 0.03);
+  EXPECT_LT(worst, 0.25);
+}
+
 TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
 {
   SolvedScene scene = Room(8);
