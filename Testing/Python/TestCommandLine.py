@@ -1,5 +1,5 @@
-"""python3 -m fcr: help, the hierarchy and solve commands with their progress reports, and clear
-errors."""
+"""python3 -m fcr: help, the hierarchy and solve commands with their progress reports, the solve's
+pictures (need an X server: ctest runs under xvfb-run), and clear errors."""
 import os
 import subprocess
 import sys
@@ -12,6 +12,7 @@ import meshes
 
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BUNNY = os.path.join(SOURCE, "Data", "bunny.vtp")
+CORNELL_BOX = os.path.join(SOURCE, "Data", "cornell_box.vtp")
 
 
 def fcr(*args):
@@ -31,7 +32,8 @@ class CommandLine(unittest.TestCase):
         result = fcr("solve", "--help")
         self.assertEqual(result.returncode, 0)
         for option in ("--elements", "--reflectance", "--emission", "--epsilon", "--samples", "--two-sided",
-                       "--transfer", "--threads", "--seed", "--max-iterations", "--clusters"):
+                       "--transfer", "--threads", "--seed", "--max-iterations", "--clusters", "--png",
+                       "--elements-png", "--camera", "--exposure"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):
@@ -154,6 +156,72 @@ class SolveCommand(unittest.TestCase):
             self.assertIn("error: Reflectance must be below 1", result.stderr)
             self.assertIn(f"1 of {mesh.GetNumberOfCells()} faces", result.stderr)
             self.assertFalse(os.path.exists(output))
+
+
+def read_png(path):
+    """The PNG as a (rows, columns, 3) uint8 array, top row first."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    columns, rows, _ = image.GetDimensions()
+    pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(rows, columns, -1)
+    return pixels[::-1, :, :3]
+
+
+class SolvePictures(unittest.TestCase):
+    def test_cornell_box_pictures(self):
+        import numpy
+
+        with tempfile.TemporaryDirectory() as tmp:
+            radiosity, elements = os.path.join(tmp, "radiosity.png"), os.path.join(tmp, "elements.png")
+            result = fcr("solve", CORNELL_BOX, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--png", radiosity,
+                         "--elements-png", elements)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn(f"the published Cornell box camera) -> {radiosity}", result.stdout)
+            self.assertIn(f"the published Cornell box camera) -> {elements}", result.stdout)
+            image = read_png(radiosity).astype(float)
+            self.assertEqual(image.shape, (800, 800, 3))
+            # The published camera: red wall on the left, green on the right, the light at the top.
+            red = image[300:500, 40:140].reshape(-1, 3).mean(axis=0)
+            green = image[300:500, 660:760].reshape(-1, 3).mean(axis=0)
+            self.assertGreater(red[0], 2 * red[1], red)
+            self.assertGreater(green[1], 1.3 * green[0], green)
+            self.assertGreater(red[0], green[0] + 40, (red, green))
+            self.assertGreater(green[1], red[1] + 40, (red, green))
+            self.assertGreater(image[105:122, 350:450].min(), 240)  # the light saturates to white
+            back_wall = image[150:300, 300:500].mean()
+            self.assertTrue(60 < back_wall < 230, back_wall)  # exposed for the walls
+            self.assertLess(image[5:10, 5:795].max(), 1)  # black beyond the box's front opening
+            # The elements: many colours of the palette, outlines in dark lines, a dark background rim.
+            image = read_png(elements)
+            self.assertEqual(image.shape, (800, 800, 3))
+            self.assertGreater(len(numpy.unique(image.reshape(-1, 3), axis=0)), 40)
+            self.assertGreater(numpy.mean(image.max(axis=2) < 40), 0.02)
+
+    def test_picture_options(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            scene = meshes.write_vtp(meshes.lit_sphere(20), os.path.join(tmp, "sphere.vtp"))
+            picture = os.path.join(tmp, "sphere.png")
+            result = fcr("solve", scene, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--png", picture,
+                         "--exposure", "0.25")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("exposure 0.25, a camera fitting the mesh", result.stdout)
+            # B = 2 everywhere (within the solver's error): 0.5 linear, sRGB 188, where the inside of the far
+            # half is seen (the near half turns its back to the camera and is culled).
+            centre = read_png(picture)[400, 400].astype(int)
+            self.assertTrue(all(abs(c - 188) <= 8 for c in centre), centre)
+            result = fcr("solve", scene, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--png", picture,
+                         "--camera", "0,0,5,0,0,-1,0,1,0,30")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("the given camera", result.stdout)
+            for bad in ("1,2,3", "0,0,5,0,0,0,0,1,0,30", "0,0,5,0,1,0,0,2,0,30", "cornel"):
+                result = fcr("solve", scene, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--camera", bad)
+                self.assertEqual(result.returncode, 2)
+                self.assertIn("argument --camera", result.stderr)
 
 
 if __name__ == "__main__":

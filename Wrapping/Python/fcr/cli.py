@@ -1,6 +1,7 @@
 """The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]`` and
-``python3 -m fcr solve MESH -o OUT.vtp``."""
+``python3 -m fcr solve MESH -o OUT.vtp [--png OUT.png] [--elements-png OUT.png]``."""
 import argparse
+import math
 import sys
 import time
 
@@ -127,7 +128,52 @@ def _solve(args):
           f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {args.output}")
     if args.elements:
         print(f"transport elements -> {args.elements}")
+    if args.png or args.elements_png:
+        _solve_pictures(args, output, solver.GetOutputDataObject(1))
     return 0
+
+
+def _camera_option(text):
+    """--camera: 'auto', 'fit', 'cornell' or ten numbers."""
+    if text in ("auto", "fit", "cornell"):
+        return text
+    from . import rendering
+
+    try:
+        return rendering.Camera.parse(text)
+    except ValueError as error:
+        raise argparse.ArgumentTypeError(str(error))
+
+
+def _positive_number(text):
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not (math.isfinite(value) and value > 0.0):
+        raise argparse.ArgumentTypeError(f"expected a positive number, not {text!r}")
+    return value
+
+
+def _solve_pictures(args, output, elements):
+    from . import rendering
+
+    if args.camera == "auto":
+        camera = rendering.default_camera(output)
+    else:
+        camera = {"fit": None, "cornell": rendering.CORNELL_BOX_CAMERA}.get(args.camera, args.camera)
+    seen = ("the published Cornell box camera" if camera == rendering.CORNELL_BOX_CAMERA
+            else "a camera fitting the mesh" if camera is None else "the given camera")
+    if args.png:
+        exposure = args.exposure
+        if exposure is None:
+            exposure = rendering.radiosity_exposure(output, emission_name=args.emission)
+        rendering.save_png(rendering.radiosity_scene(output, camera, exposure=exposure, emission_name=args.emission),
+                           args.png)
+        print(f"picture of the radiosity (exposure {exposure:.4g}, {seen}) -> {args.png}")
+    if args.elements_png:
+        rendering.save_png(rendering.elements_scene(elements, camera), args.elements_png)
+        print(f"picture of the {elements.GetNumberOfCells()} transport element cells ({seen}) -> {args.elements_png}")
 
 
 def _add_hierarchy_options(command, defaults):
@@ -174,6 +220,23 @@ def build_parser():
     solve.add_argument("mesh", help="input mesh file with cell arrays of reflectance and emission")
     solve.add_argument("-o", "--output", required=True, help="output .vtp file")
     solve.add_argument("--elements", help="also write the transport elements of the solution to this .vtp")
+    solve.add_argument("--png", help="also render the radiosity to this PNG, as the eye would see it: flat face "
+                                     "colours, unlit, exposed for the walls (see --exposure), sRGB (needs an X "
+                                     "server; use xvfb-run -a without a display)")
+    solve.add_argument("--elements-png", metavar="PNG",
+                       help="also render the transport elements to this PNG: neighbouring elements in different "
+                            "colours, their outlines in thin lines, to see where the solver refined")
+    solve.add_argument("--camera", type=_camera_option, default="auto",
+                       help="camera of the pictures: 'auto' (default) is the published Cornell box camera when the "
+                            "mesh is Data/cornell_box.vtp (recognised by its field array QuadNames, which a solved "
+                            "copy keeps) and 'fit' otherwise; 'fit' shows the whole mesh from the front, a little "
+                            "above and to the right; 'cornell' is the Cornell box camera (eye 278,273,-800 mm "
+                            "looking along +z, 39.3 degrees); or x,y,z,dx,dy,dz,upx,upy,upz,angle: eye, viewing "
+                            "direction, up and vertical view angle in degrees")
+    solve.add_argument("--exposure", type=_positive_number,
+                       help="factor from radiosity to display values before clamping to 1 and sRGB encoding; "
+                            "default: 1 over the 99th percentile, by area, of the luminance of the faces that "
+                            "do not emit (printed; pass it again to compare solves at one exposure)")
     solve.add_argument("--reflectance", default="Reflectance",
                        help="cell array of reflectance, each channel in [0, 1) (default Reflectance)")
     solve.add_argument("--emission", default="Emission",
