@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstdint>
 
 namespace fcr
 {
@@ -27,6 +28,8 @@ struct DirectionalIrradiance
   /// Per class, one irradiance vector per colour channel (the columns). In Scalar transfer
   /// mode, row 0 of class 0 holds the scalar irradiance per channel.
   std::array<Eigen::Matrix3f, Classes> Vectors;
+  /// Bit k set: class k may be non-zero (most elements see light from a few classes only).
+  std::uint32_t Used = 0;
 
   DirectionalIrradiance() { this->Clear(); }
 
@@ -36,6 +39,7 @@ struct DirectionalIrradiance
     {
       v.setZero();
     }
+    this->Used = 0;
   }
 
   /// The class of light arriving along `towardSource`.
@@ -56,15 +60,18 @@ struct DirectionalIrradiance
   /// Adds the irradiance vector direction * amount[c] for each channel c.
   void Add(const Vector3& direction, const Vector3& amount)
   {
-    this->Vectors[ClassOf(direction)] += (direction * amount.transpose()).cast<float>();
+    const int k = ClassOf(direction);
+    this->Vectors[k] += (direction * amount.transpose()).cast<float>();
+    this->Used |= std::uint32_t(1) << k;
   }
 
   /// What a surface of unit normal n receives, per channel: sum over classes of max(n . E, 0).
   Vector3 Received(const Vector3& normal) const
   {
     Vector3 sum = Vector3::Zero();
-    for (const Eigen::Matrix3f& v : this->Vectors)
+    for (std::uint32_t used = this->Used; used != 0; used &= used - 1)
     {
+      const Eigen::Matrix3f& v = this->Vectors[__builtin_ctz(used)];
       sum += (v.cast<double>().transpose() * normal).cwiseMax(0.0);
     }
     return sum;
@@ -74,19 +81,21 @@ struct DirectionalIrradiance
   Vector3 Magnitude() const
   {
     Vector3 sum = Vector3::Zero();
-    for (const Eigen::Matrix3f& v : this->Vectors)
+    for (std::uint32_t used = this->Used; used != 0; used &= used - 1)
     {
-      sum += v.cast<double>().colwise().norm().transpose();
+      sum += this->Vectors[__builtin_ctz(used)].cast<double>().colwise().norm().transpose();
     }
     return sum;
   }
 
   DirectionalIrradiance& operator+=(const DirectionalIrradiance& other)
   {
-    for (int k = 0; k < Classes; ++k)
+    for (std::uint32_t used = other.Used; used != 0; used &= used - 1)
     {
+      const int k = __builtin_ctz(used);
       this->Vectors[k] += other.Vectors[k];
     }
+    this->Used |= other.Used;
     return *this;
   }
 };

@@ -246,6 +246,7 @@ void RadiositySolver::Gather()
             // Transport[0] is the form factor; row 0 carries the scalar irradiance.
             if (s.Area > 0.0)
             {
+              gathered.Used |= 1u;
               gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * s.ScalarPower.transpose()).cast<float>();
             }
             continue;
@@ -271,6 +272,7 @@ void RadiositySolver::Gather()
             : Vector3(r.ScalarPower / r.Area);
           if (scalar)
           {
+            gathered.Used |= 1u;
             gathered.Vectors[0].row(0) += (selfFormFactor * radiosity.transpose()).cast<float>();
           }
           else if (meanNormalLength > 0.05)

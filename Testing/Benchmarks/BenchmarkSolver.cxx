@@ -108,6 +108,7 @@ struct Measurement
   long Faces = 0;
   double HierarchySeconds = 0.0;
   double Seconds = 0.0;  ///< the solve: ray-casting scene, setup, refinement, gather, push-pull, post-processing
+  double CpuSeconds = 0.0; ///< processor time of the solve, all threads (less disturbed by a busy machine)
   double SolveMiB = 0.0; ///< resident memory the solve added (rays scene, elements, links, results)
   double PeakMiB = 0.0;  ///< peak resident memory of the process
   RadiosityStatistics Stats;
@@ -126,6 +127,7 @@ Measurement Run(const std::string& name, long faces, double epsilon, const std::
   m.HierarchySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   const long before = benchmark::StatusKilobytes("VmRSS:");
+  const double cpuBefore = benchmark::CpuSeconds();
   start = std::chrono::steady_clock::now();
   EmbreeRayCaster rays(scene.Mesh);
   RadiositySettings settings;
@@ -133,6 +135,7 @@ Measurement Run(const std::string& name, long faces, double epsilon, const std::
   RadiositySolver solver(scene.Mesh, tree, scene.Materials, rays, settings);
   solver.Solve();
   m.Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  m.CpuSeconds = benchmark::CpuSeconds() - cpuBefore;
   m.SolveMiB = (benchmark::StatusKilobytes("VmRSS:") - before) / 1024.0;
   m.PeakMiB = benchmark::StatusKilobytes("VmHWM:") / 1024.0;
   m.Stats = solver.Statistics();
@@ -198,8 +201,8 @@ int main(int argc, char* argv[])
   }
 
   std::printf("epsilon %g; median of %d runs, each in its own process\n", epsilon, runs);
-  std::printf("%-8s %9s | %9s | %8s %7s %7s %7s %7s %7s | %4s %8s %8s %9s %9s %7s | %7s %7s | %8s\n", "scene", "faces",
-    "hier. s", "solve s", "setup", "refine", "gather", "pushp.", "post", "it", "elements", "leaves", "links", "rays",
+  std::printf("%-8s %9s | %9s | %8s %7s %7s %7s %7s %7s %7s | %4s %8s %8s %9s %9s %7s | %7s %7s | %8s\n", "scene", "faces",
+    "hier. s", "solve s", "cpu s", "setup", "refine", "gather", "pushp.", "post", "it", "elements", "leaves", "links", "rays",
     "touched", "solveMiB", "peakMiB", "residual");
   for (const std::string& name : scenes)
   {
@@ -216,8 +219,8 @@ int main(int argc, char* argv[])
       const Measurement m = benchmark::Median(measured);
       const RadiosityStatistics& s = m.Stats;
       const double phases = s.RefineSeconds + s.GatherSeconds + s.PushPullSeconds + s.PostProcessSeconds;
-      std::printf("%-8s %9ld | %9.2f | %8.3f %7.3f %7.3f %7.3f %7.3f %7.3f | %4d %8lld %8lld %9lld %9lld %6.2f%% | %7.1f %7.0f | %8.2e\n",
-        name.c_str(), m.Faces, m.HierarchySeconds, m.Seconds, m.Seconds - phases, s.RefineSeconds, s.GatherSeconds,
+      std::printf("%-8s %9ld | %9.2f | %8.3f %7.3f %7.3f %7.3f %7.3f %7.3f %7.3f | %4d %8lld %8lld %9lld %9lld %6.2f%% | %7.1f %7.0f | %8.2e\n",
+        name.c_str(), m.Faces, m.HierarchySeconds, m.Seconds, m.CpuSeconds, m.Seconds - phases, s.RefineSeconds, s.GatherSeconds,
         s.PushPullSeconds, s.PostProcessSeconds, s.Iterations, (long long)s.ElementsCreated, (long long)s.LeafElements,
         (long long)s.Links, (long long)s.RaysCast, 100.0 * double(s.HierarchyNodesTouched) / double(s.HierarchyNodesPresent),
         m.SolveMiB, m.PeakMiB, s.EnergyResidual);

@@ -3,6 +3,7 @@
 // peak memory is its own) and sends back a plain struct through a pipe; the median of the
 // runs is reported.
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,6 +33,14 @@ inline long StatusKilobytes(const char* key)
     }
   }
   return -1;
+}
+
+/// Processor seconds (user and system, all threads) this process has used.
+inline double CpuSeconds()
+{
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_utime.tv_sec + usage.ru_stime.tv_sec + 1e-6 * (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
 }
 
 /// Runs `work()` (returning a trivially copyable Measurement) in a child process. Exits the
