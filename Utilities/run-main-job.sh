@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The main job on the bundled default scene: install what is missing, build (Release), build the
-# face cluster hierarchy of the Stanford bunny and render its clusters.
-# Writes out/bunny_clusters.vtp (mesh + hierarchy, open in ParaView) and out/bunny_clusters.png.
+# The main job on the bundled scenes: install what is missing, build (Release), then
+# - light the published Cornell box (hierarchy and radiosity solve): out/cornell_box_radiosity.vtp
+#   (cell Radiosity and Irradiance, open in ParaView), out/cornell_box_elements.vtp (the transport
+#   elements of the solution) and their pictures out/cornell_box_radiosity.png, out/cornell_box_elements.png;
+# - cluster the Stanford bunny: out/bunny_clusters.vtp and out/bunny_clusters.png.
 set -euo pipefail
 source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${FCR_BUILD_DIR:-$source_dir/build}"
@@ -15,3 +17,7 @@ mkdir -p "$source_dir/out"
 PYTHONPATH="$build_dir/python${PYTHONPATH:+:$PYTHONPATH}" run_with_display /usr/bin/python3 -m fcr hierarchy \
   "$source_dir/Data/bunny.vtp" -o "$source_dir/out/bunny_clusters.vtp" \
   --png "$source_dir/out/bunny_clusters.png" --clusters 100
+PYTHONPATH="$build_dir/python${PYTHONPATH:+:$PYTHONPATH}" run_with_display /usr/bin/python3 -m fcr solve \
+  "$source_dir/Data/cornell_box.vtp" -o "$source_dir/out/cornell_box_radiosity.vtp" \
+  --elements "$source_dir/out/cornell_box_elements.vtp" \
+  --png "$source_dir/out/cornell_box_radiosity.png" --elements-png "$source_dir/out/cornell_box_elements.png"
