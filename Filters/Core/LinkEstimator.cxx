@@ -168,8 +168,12 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     double bound = unoccludedSum / n * s.Area;
     if (facing == 0)
     {
+      // None of n pairs faced: the share of pairs that do is, with high probability, below
+      // about 1 / (n + 1) (for a share p, all n miss with probability (1 - p)^n), so the form
+      // factor the distance allows is scaled by it rather than taken whole, which made the front
+      // and back sides of two-sided surfaces refine each other down to single faces.
       const double gapDistance = std::max(0.0, (s.Centroid - r.Centroid).norm() - r.Radius - s.Radius);
-      bound = std::min(std::min(1.0, s.Area / r.Area), s.Area / (Pi * gapDistance * gapDistance));
+      bound = std::min(std::min(1.0, s.Area / r.Area), s.Area / (Pi * gapDistance * gapDistance)) / (n + 1);
     }
     estimate.Link.Visibility = 0.0f;
     estimate.Link.PartlyOccluded = facing > 0;
