@@ -121,7 +121,7 @@ Measurement Run(const std::string& name, long faces, double epsilon, const std::
   m.Faces = scene.Mesh.FaceCount();
   FaceClusterTree tree;
   FaceClusterBuildReport report;
-  FaceClusterCost cost;
+  const FaceClusterCost cost{ FaceClusterWeights() }; // the filter's default weights
   auto start = std::chrono::steady_clock::now();
   FaceClusterBuilder(cost).Build(scene.Mesh, tree, report);
   m.HierarchySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

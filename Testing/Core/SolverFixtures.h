@@ -24,7 +24,7 @@ struct SolvedScene
     const Vector3& emission = Vector3::Zero())
     : Mesh(std::move(mesh))
   {
-    FaceClusterCost cost;
+    const FaceClusterCost cost{ FaceClusterWeights() }; // the filter's default weights
     FaceClusterBuilder builder(cost);
     FaceClusterBuildReport report;
     if (!builder.Build(this->Mesh, this->Tree, report))
