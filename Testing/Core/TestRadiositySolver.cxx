@@ -35,6 +35,18 @@ TriangleMesh InwardSphere(int subdivisions)
 
 /// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
 /// that casts shadows: a closed scene with corners, contact-free occlusion and colour.
+/// A 6 x 6 x 3 room seen from inside (16 x 16 squares per side), floor at z = 0.
+TriangleMesh WideRoom()
+{
+  TriangleMesh room = Cube(16);
+  Flip(room);
+  for (Vector3& p : room.Points)
+  {
+    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
+  }
+  return room;
+}
+
 /// Prints a measured error with the solve's size, so the test log keeps the numbers.
 void Measured(const char* what, double value, const RadiositySolver& solver)
 {
@@ -175,12 +187,7 @@ TEST(RadiositySolver, BallInAUniformlyBrightRoomReceivesTheRoomsRadiosity)
   // Walls of radiosity 1 all round (emission 1, no reflection): every face of a convex ball
   // inside sees walls only, so its irradiance is exactly 1. Light arrives from all sides: one
   // irradiance vector per element would cancel it (the mean came out 0.27).
-  TriangleMesh room = Cube(16);
-  Flip(room);
-  for (Vector3& p : room.Points)
-  {
-    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
-  }
+  TriangleMesh room = WideRoom();
   const Index walls = room.FaceCount();
   Append(room, IcoSphere(4, 0.5), Vector3(0.0, 0.0, 1.5));
   SolvedScene scene(std::move(room), Vector3::Zero());
@@ -228,6 +235,31 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
     return red / blue;
   };
   EXPECT_GT(floorRedness(0.05), 1.1 * floorRedness(0.95));
+}
+
+TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObjectImprovesWithEpsilon)
+{
+  // The solver's known weak spot (Documentation/solver.md): a closed room (rho 0.6) with a
+  // bumpy torus. The residual is several percent at the default Epsilon and must fall as
+  // Epsilon shrinks; this guards the numbers the documentation gives.
+  TriangleMesh room = WideRoom();
+  const Index walls = room.FaceCount();
+  Append(room, BumpyTorus(70), Vector3(0.0, 0.0, 0.5));
+  SolvedScene scene(std::move(room), Vector3::Constant(0.6));
+  for (Index f = 0; f < walls; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f);
+    if (c.z() > 2.999 && std::abs(c.x()) < 1.0 && std::abs(c.y()) < 1.0)
+    {
+      scene.Materials.Emission[f] = Vector3(20.0, 18.0, 15.0);
+    }
+  }
+  const double coarse = scene.Solve(WithEpsilon(1e-4)).Statistics().EnergyResidual;
+  Measured("torus room: energy residual at Epsilon 1e-4", coarse, *scene.Solver);
+  const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
+  Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
+  EXPECT_LT(coarse, 0.08);
+  EXPECT_LT(fine, 0.75 * coarse);
 }
 
 TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
