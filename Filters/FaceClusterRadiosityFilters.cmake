@@ -5,9 +5,11 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.cxx"
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.cxx"
     "${fcr_filters_dir}/vtkPolyDataTriangles.cxx"
+    "${fcr_filters_dir}/vtkRadiosityToPoints.cxx"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.cxx"
   HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.h"
+    "${fcr_filters_dir}/vtkRadiosityToPoints.h"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.h"
   PRIVATE_HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"

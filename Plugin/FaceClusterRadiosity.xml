@@ -258,5 +258,121 @@
         <ShowInMenu category="Radiosity"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="RadiosityToPoints" class="vtkRadiosityToPoints" label="Radiosity To Points">
+      <Documentation
+        long_help="Per-vertex radiosity and display colours from the per-face radiosity of a solve, for smooth shading."
+        short_help="Vertex radiosity and colours.">
+        The last stage of face cluster radiosity, after Vector Radiosity Solve: averages the cell array
+        Radiosity over the faces around every vertex (weighted by corner angle or area) so that the mesh
+        can be drawn with smooth interpolation. It never averages across a crease sharper than the
+        feature angle, across a material boundary (faces whose reflectance or emission differ), across a
+        boundary or non-manifold edge: there the vertex is split, as Generate Surface Normals splits sharp
+        edges. The output has the same triangles (polygons are triangulated) with every input array passed
+        through, plus the point arrays Radiosity (3 components, the physical values) and RadiosityColor
+        (8-bit RGB display colours: exposed, clamped, gamma encoded; colour by it with Map Scalars off),
+        and the field array RadiosityToPointsExposure with the exposure used.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_cell_arrays" attribute_type="cell"/>
+        <Documentation>
+          The first output of Vector Radiosity Solve: a surface mesh with the per-face cell array Radiosity
+          (3 components). Without it the filter reports an error and passes the input through.
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RadiosityArray" label="Radiosity" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;1;Radiosity"
+        default_values_delimiter=";" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The cell array of per-face radiosity to average at the vertices: 3 components (red, green, blue)
+          or 1 (grey). Radiosity from Vector Radiosity Solve by default; RadiosityBack or Irradiance work too.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Weighting" command="SetWeighting" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Area"/>
+          <Entry value="1" text="Angle"/>
+        </EnumerationDomain>
+        <Documentation>
+          How the faces around a vertex are weighed in its average. Angle: by the face's corner angle at the
+          vertex, independent of how finely the faces are cut. Area: by the face's area.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeatureAngle" command="SetFeatureAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="0" max="180"/>
+        <Documentation>
+          Faces whose normals differ by more than this angle, in degrees, are not averaged across: the vertex
+          is split there, so corners of rooms and edges of boxes stay sharp.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Exposure" command="SetExposure" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Factor from radiosity to linear display values for RadiosityColor, before clamping and gamma. 0 is
+          automatic: the 99th percentile, by count, of the luminance 0.2126 R + 0.7152 G + 0.0722 B of the
+          points of non-emitting faces is mapped to 1. The Radiosity point array is not affected.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Gamma" command="SetGamma" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="sRGB"/>
+          <Entry value="1" text="Power"/>
+        </EnumerationDomain>
+        <Documentation>
+          Encoding of the clamped linear display values in RadiosityColor. sRGB: the sRGB transfer curve, for
+          ordinary screens. Power: the value to the power 1 / Gamma Value.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GammaValue" command="SetGammaValue" number_of_elements="1" default_values="2.2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="100"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Gamma" value="1"/>
+        </Hints>
+        <Documentation>
+          The exponent of the Power gamma: RadiosityColor holds 255 (exposed value)^(1 / Gamma Value). Used only
+          when Gamma is Power.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="ReflectanceArrayName" label="Reflectance Array" command="SetReflectanceArrayName"
+        number_of_elements="1" default_values="Reflectance" panel_visibility="advanced">
+        <Documentation>
+          Name of the cell array of reflectance: faces whose values in it differ are never averaged (a material
+          boundary). Ignored when the input has no such cell array.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="EmissionArrayName" label="Emission Array" command="SetEmissionArrayName"
+        number_of_elements="1" default_values="Emission" panel_visibility="advanced">
+        <Documentation>
+          Name of the cell array of emission: faces whose values in it differ are never averaged, and points of
+          emitting faces are left out of the automatic exposure. Ignored when the input has no such cell array.
+        </Documentation>
+      </StringVectorProperty>
+      <PropertyGroup label="Vertex Values">
+        <Property name="RadiosityArray"/>
+        <Property name="Weighting"/>
+        <Property name="FeatureAngle"/>
+        <Property name="ReflectanceArrayName"/>
+        <Property name="EmissionArrayName"/>
+      </PropertyGroup>
+      <PropertyGroup label="Display Colours">
+        <Property name="Exposure"/>
+        <Property name="Gamma"/>
+        <Property name="GammaValue"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Radiosity"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -12,7 +12,8 @@ add_executable(fcrCoreTests
   Core/TestFaceClusterTree.cxx
   Core/TestOrientedBox.cxx
   Core/TestPointTriangleFormFactor.cxx
-  Core/TestRadiositySolver.cxx)
+  Core/TestRadiositySolver.cxx
+  Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
 
@@ -21,7 +22,8 @@ set(fcr_python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
-foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestCommandLine
+foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
+    TestCommandLine
     TestClusterImage)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"

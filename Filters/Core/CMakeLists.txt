@@ -13,6 +13,7 @@ add_library(fcrCore STATIC
   RadiositySolver.cxx
   TransportElements.cxx
   TriangleMesh.cxx
+  VertexRadiosity.cxx
   VolumeClusterTree.cxx)
 target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 find_package(Threads REQUIRED)

@@ -1,7 +1,7 @@
 """pvbatch TestPluginProxy.py PLUGIN.so bunny.vtp
 
-Loads the FaceClusterRadiosity plugin as ParaView does, runs FaceClusterHierarchy on the bunny
-and VectorRadiositySolve on a lit sphere, and checks what a ParaView user sees: the proxies in
+Loads the FaceClusterRadiosity plugin as ParaView does, runs FaceClusterHierarchy on the bunny,
+VectorRadiositySolve and RadiosityToPoints on a lit sphere, and checks what a ParaView user sees: the proxies in
 the Radiosity category with documented properties whose defaults are the C++ classes', and the
 outputs' arrays."""
 import os
@@ -63,7 +63,7 @@ def check_panel(proxy_name, fresh, properties):
     return prototype
 
 
-from fcr import vtkFaceClusterHierarchy, vtkVectorRadiositySolve  # noqa: E402
+from fcr import vtkFaceClusterHierarchy, vtkRadiosityToPoints, vtkVectorRadiositySolve  # noqa: E402
 
 check_panel("FaceClusterHierarchy", vtkFaceClusterHierarchy(),
             ("ClusterCount", "GenerateClusterIds", "ReuseInputHierarchy", "PlanarityWeight", "OrientationWeight",
@@ -79,6 +79,15 @@ solver_prototype = check_panel(
     ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode") + ADVANCED)
 for name in ADVANCED:
     check(solver_prototype.GetProperty(name).GetPanelVisibility() == "advanced", f"{name} is an advanced property")
+POINTS_ADVANCED = ("Gamma", "GammaValue", "ReflectanceArrayName", "EmissionArrayName")
+points_prototype = check_panel("RadiosityToPoints", vtkRadiosityToPoints(),
+                               ("RadiosityArray", "Weighting", "FeatureAngle", "Exposure") + POINTS_ADVANCED)
+for name in POINTS_ADVANCED:
+    check(points_prototype.GetProperty(name).GetPanelVisibility() == "advanced", f"{name} is an advanced property")
+for name in ("ReflectanceArrayName", "EmissionArrayName"):
+    panel = points_prototype.GetProperty(name).GetElement(0)
+    cxx = getattr(vtkRadiosityToPoints(), "Get" + name)()
+    check(panel == cxx, f"the panel's default RadiosityToPoints.{name} ({panel}) is the class's ({cxx})")
 with tempfile.TemporaryDirectory() as tmp:
     scene_file = meshes.write_vtp(meshes.lit_sphere(60), os.path.join(tmp, "sphere.vtp"))
     scene = FaceClusterHierarchy(Input=XMLPolyDataReader(FileName=[scene_file]))  # noqa: F821
@@ -105,6 +114,25 @@ with tempfile.TemporaryDirectory() as tmp:
     solve.TransferMode = "Scalar"
     solve.UpdatePipeline()
     check(servermanager.Fetch(solve).GetCellData().GetArray("Radiosity") is not None, "the scalar mode runs")
+
+    # Vertex radiosity on the solved sphere: smooth (one material, no creases), about 2 everywhere.
+    to_points = RadiosityToPoints(Input=solve)  # noqa: F821 (defined by LoadPlugin)
+    check(list(to_points.Radiosity) == ["CELLS", "Radiosity"], f"Radiosity is selected, got {to_points.Radiosity}")
+    check(to_points.Weighting == "Angle" and to_points.Gamma == "sRGB",
+          f"Weighting Angle and Gamma sRGB by default, got {to_points.Weighting}, {to_points.Gamma}")
+    solve.TransferMode = "Vector"
+    to_points.UpdatePipeline()
+    smooth = servermanager.Fetch(to_points)
+    check(smooth.GetNumberOfCells() == lit.GetNumberOfCells(), "RadiosityToPoints keeps the triangles")
+    point_radiosity = smooth.GetPointData().GetArray("Radiosity")
+    colours = smooth.GetPointData().GetArray("RadiosityColor")
+    check(point_radiosity is not None and point_radiosity.GetNumberOfComponents() == 3, "point array Radiosity")
+    check(colours is not None and colours.GetDataTypeAsString() == "unsigned char" and colours.GetNumberOfComponents() == 3,
+          "point array RadiosityColor, unsigned char RGB")
+    if point_radiosity is not None:
+        low, high = point_radiosity.GetRange(0)
+        check(1.9 < low <= high < 2.1, f"the sphere's vertex radiosity is about 2, got {low} .. {high}")
+    check(smooth.GetCellData().GetArray("Radiosity") is not None, "the cell arrays pass through")
 
 if failures:
     print(f"{len(failures)} checks failed")

@@ -33,7 +33,7 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(result.returncode, 0)
         for option in ("--elements", "--reflectance", "--emission", "--epsilon", "--samples", "--two-sided",
                        "--transfer", "--threads", "--seed", "--max-iterations", "--clusters", "--png",
-                       "--elements-png", "--camera", "--exposure"):
+                       "--elements-png", "--camera", "--exposure", "--points", "--feature-angle"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):
@@ -201,6 +201,40 @@ class SolvePictures(unittest.TestCase):
             self.assertEqual(image.shape, (800, 800, 3))
             self.assertGreater(len(numpy.unique(image.reshape(-1, 3), axis=0)), 40)
             self.assertGreater(numpy.mean(image.max(axis=2) < 40), 0.02)
+
+    def test_cornell_box_points(self):
+        import numpy
+
+        with tempfile.TemporaryDirectory() as tmp:
+            flat, smooth = os.path.join(tmp, "flat.png"), os.path.join(tmp, "smooth.png")
+            output = os.path.join(tmp, "points.vtp")
+            result = fcr("solve", CORNELL_BOX, "-o", os.path.join(tmp, "lit.vtp"), "-q", "--png", flat)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            result = fcr("solve", CORNELL_BOX, "-o", output, "-q", "--points", "--png", smooth)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("vertex radiosity: 5230 points (from 5230)", result.stdout)
+            self.assertIn("smooth RadiosityColor (exposure", result.stdout)
+            self.assertIn(f"the published Cornell box camera) -> {smooth}", result.stdout)
+            points = meshes.read_vtp(output)
+            self.assertEqual(points.GetNumberOfCells(), 9470)
+            colours = points.GetPointData().GetArray("RadiosityColor")
+            self.assertEqual((colours.GetDataTypeAsString(), colours.GetNumberOfComponents()), ("unsigned char", 3))
+            self.assertIsNotNone(points.GetCellData().GetArray("Radiosity"))
+            image = read_png(smooth).astype(float)
+            red = image[300:500, 40:140].reshape(-1, 3).mean(axis=0)
+            green = image[300:500, 660:760].reshape(-1, 3).mean(axis=0)
+            self.assertGreater(red[0], 2 * red[1], red)
+            self.assertGreater(green[1], 1.3 * green[0], green)
+            self.assertGreater(image[105:122, 350:450].min(), 240)  # the light saturates to white
+
+            # Smoother than one flat colour per face: neighbouring pixels on the back wall differ less.
+            def roughness(picture):
+                wall = picture[150:300, 300:500].mean(axis=2)
+                return numpy.abs(numpy.diff(wall, axis=0)).mean() + numpy.abs(numpy.diff(wall, axis=1)).mean()
+
+            rough, soft = roughness(read_png(flat).astype(float)), roughness(image)
+            print(f"back wall roughness: flat faces {rough:.3f}, vertex colours {soft:.3f}")
+            self.assertLess(soft, 0.7 * rough)
 
     def test_picture_options(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -1,6 +1,6 @@
 """Runs the filters of the package on a mesh the way the tests need them: observed messages,
 VTK's log silenced where a refusal is expected."""
-from fcr import vtkFaceClusterHierarchy, vtkVectorRadiositySolve
+from fcr import vtkFaceClusterHierarchy, vtkRadiosityToPoints, vtkVectorRadiositySolve
 from fcr.messages import MessageCollector
 
 import meshes
@@ -14,24 +14,36 @@ def with_hierarchy(mesh):
     return hierarchy.GetOutput()
 
 
+def run(algorithm, mesh, quiet=False, arrays=None, **properties):
+    """Updates `algorithm` on `mesh`: `arrays` maps an input array index to a cell array name,
+    `properties` are set as Set<Name>(value); `quiet` silences VTK's log where a refusal is
+    expected. Returns the algorithm and its MessageCollector."""
+    for index, name in (arrays or {}).items():
+        algorithm.SetInputArrayToProcess(index, 0, 0, 1, name)  # 1: vtkDataObject.FIELD_ASSOCIATION_CELLS
+    for name, value in properties.items():
+        getattr(algorithm, "Set" + name)(value)
+    algorithm.SetInputData(mesh)
+    messages = MessageCollector(algorithm)
+    if quiet:
+        with meshes.quiet_pipeline():
+            algorithm.Update()
+    else:
+        algorithm.Update()
+    return algorithm, messages
+
+
 def solve(mesh, quiet=False, arrays=None, **properties):
     """Runs vtkVectorRadiositySolve on `mesh` (which must carry its hierarchy already).
 
     `arrays` maps an input array index (0 reflectance, 1 emission) to a cell array name;
     `properties` are set as Set<Name>(value). Returns the filter and its MessageCollector."""
-    solver = vtkVectorRadiositySolve()
-    for index, name in (arrays or {}).items():
-        solver.SetInputArrayToProcess(index, 0, 0, 1, name)  # 1: vtkDataObject.FIELD_ASSOCIATION_CELLS
-    for name, value in properties.items():
-        getattr(solver, "Set" + name)(value)
-    solver.SetInputData(mesh)
-    messages = MessageCollector(solver)
-    if quiet:
-        with meshes.quiet_pipeline():
-            solver.Update()
-    else:
-        solver.Update()
-    return solver, messages
+    return run(vtkVectorRadiositySolve(), mesh, quiet, arrays, **properties)
+
+
+def to_points(mesh, quiet=False, array=None, **properties):
+    """Runs vtkRadiosityToPoints on `mesh`, with the cell array `array` as radiosity if given;
+    returns the filter and its MessageCollector."""
+    return run(vtkRadiosityToPoints(), mesh, quiet, None if array is None else {0: array}, **properties)
 
 
 def statistic(data, name):

@@ -1,5 +1,5 @@
 """The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]`` and
-``python3 -m fcr solve MESH -o OUT.vtp [--png OUT.png] [--elements-png OUT.png]``."""
+``python3 -m fcr solve MESH -o OUT.vtp [--points] [--png OUT.png] [--elements-png OUT.png]``."""
 import argparse
 import math
 import sys
@@ -112,7 +112,12 @@ def _solve(args):
     if output.GetCellData().GetArray("Radiosity") is None:
         print(f"error: {args.mesh} has no faces to light", file=sys.stderr)
         return 1
-    files.write_mesh(output, args.output)
+    points = None
+    if args.points:
+        points = _points(args, solver)
+        if points is None:
+            return 1
+    files.write_mesh(points if points is not None else output, args.output)
     if args.elements:
         files.write_mesh(solver.GetOutputDataObject(1), args.elements)
 
@@ -128,9 +133,31 @@ def _solve(args):
           f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {args.output}")
     if args.elements:
         print(f"transport elements -> {args.elements}")
+    if points is not None:
+        exposure = points.GetFieldData().GetArray("RadiosityToPointsExposure").GetValue(0)
+        print(f"vertex radiosity: {points.GetNumberOfPoints()} points (from {output.GetNumberOfPoints()}), "
+              f"{args.points_seconds:.2f} s, RadiosityColor at exposure {exposure:.4g} -> {args.output}")
     if args.png or args.elements_png:
-        _solve_pictures(args, output, solver.GetOutputDataObject(1))
+        _solve_pictures(args, output, solver.GetOutputDataObject(1), points)
     return 0
+
+
+def _points(args, solver):
+    """--points: vtkRadiosityToPoints on the solve's output; its output, or None on an error."""
+    from . import vtkRadiosityToPoints
+
+    to_points = vtkRadiosityToPoints()
+    to_points.SetInputConnection(solver.GetOutputPort())
+    to_points.SetReflectanceArrayName(args.reflectance)
+    to_points.SetEmissionArrayName(args.emission)
+    to_points.SetFeatureAngle(args.feature_angle)
+    if args.exposure is not None:
+        to_points.SetExposure(args.exposure)
+    seconds = _update(to_points, "Vertex radiosity", True)
+    if seconds is None:
+        return None
+    args.points_seconds = seconds
+    return to_points.GetOutput()
 
 
 def _camera_option(text):
@@ -155,7 +182,7 @@ def _positive_number(text):
     return value
 
 
-def _solve_pictures(args, output, elements):
+def _solve_pictures(args, output, elements, points=None):
     from . import rendering
 
     if args.camera == "auto":
@@ -164,7 +191,11 @@ def _solve_pictures(args, output, elements):
         camera = {"fit": None, "cornell": rendering.CORNELL_BOX_CAMERA}.get(args.camera, args.camera)
     seen = ("the published Cornell box camera" if camera == rendering.CORNELL_BOX_CAMERA
             else "a camera fitting the mesh" if camera is None else "the given camera")
-    if args.png:
+    if args.png and points is not None:
+        exposure = points.GetFieldData().GetArray("RadiosityToPointsExposure").GetValue(0)
+        rendering.save_png(rendering.point_colour_scene(points, camera), args.png)
+        print(f"picture of the vertex radiosity, smooth RadiosityColor (exposure {exposure:.4g}, {seen}) -> {args.png}")
+    elif args.png:
         exposure = args.exposure
         if exposure is None:
             exposure = rendering.radiosity_exposure(output, emission_name=args.emission)
@@ -223,6 +254,13 @@ def build_parser():
     solve.add_argument("--png", help="also render the radiosity to this PNG, as the eye would see it: flat face "
                                      "colours, unlit, exposed for the walls (see --exposure), sRGB (needs an X "
                                      "server; use xvfb-run -a without a display)")
+    solve.add_argument("--points", action="store_true",
+                       help="write the vertex-smoothed mesh of vtkRadiosityToPoints instead: point arrays Radiosity "
+                            "and RadiosityColor, vertices split at creases and material boundaries; with --png, "
+                            "draw RadiosityColor interpolated smoothly over the faces (exposure by the 99th "
+                            "percentile of non-emitting points, by count, unless --exposure)")
+    solve.add_argument("--feature-angle", type=float, default=30.0,
+                       help="with --points: faces meeting at a sharper angle (degrees) are not averaged (default 30)")
     solve.add_argument("--elements-png", metavar="PNG",
                        help="also render the transport elements to this PNG: neighbouring elements in different "
                             "colours, their outlines in thin lines, to see where the solver refined")

@@ -261,7 +261,18 @@ def radiosity_exposure(mesh, percentile=99.0, white=1.0, array_name="Radiosity",
     if back is not None:
         luminance.append(back[dull] @ LUMINANCE)
         weights.append(areas[dull])
-    luminance, weights = numpy.concatenate(luminance), numpy.concatenate(weights)
+    return percentile_exposure(numpy.concatenate(luminance), numpy.concatenate(weights), percentile, white)
+
+
+def percentile_exposure(luminance, weights, percentile=99.0, white=1.0):
+    """The exposure rule shared by radiosity_exposure (faces, by area), point_radiosity_exposure
+    and the C++ vtkRadiosityToPoints (points, by count): ``white`` over the ``percentile``-th
+    weighted percentile of ``luminance`` (the first value, in ascending order, at which the
+    cumulative weight reaches percentile / 100 of the total); non-finite values and non-positive
+    weights are skipped; 1 when nothing is left or the level is not positive."""
+    import numpy
+
+    luminance, weights = numpy.asarray(luminance, dtype=numpy.float64), numpy.asarray(weights, dtype=numpy.float64)
     keep = numpy.isfinite(luminance) & (weights > 0.0)
     luminance, weights = luminance[keep], weights[keep]
     if len(luminance) == 0 or weights.sum() <= 0.0:
@@ -271,6 +282,25 @@ def radiosity_exposure(mesh, percentile=99.0, white=1.0, array_name="Radiosity",
     at = numpy.searchsorted(cumulative, percentile / 100.0 * cumulative[-1])
     level = luminance[order][min(at, len(order) - 1)]
     return white / level if level > 0.0 else 1.0
+
+
+def point_radiosity_exposure(mesh, percentile=99.0, white=1.0, array_name="Radiosity", emitting=None):
+    """The automatic exposure of vtkRadiosityToPoints, computed again in numpy: percentile_exposure
+    of the luminance of the point array ``array_name`` over the points used by cells, every point
+    counting once, those marked in the boolean array ``emitting`` left out (unless all are)."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    array = mesh.GetPointData().GetArray(array_name)
+    if array is None:
+        raise ValueError(f"the mesh has no point array {array_name!r}")
+    values = vtk_to_numpy(array).astype(numpy.float64).reshape(mesh.GetNumberOfPoints(), -1)[:, :3]
+    used = numpy.zeros(len(values), dtype=bool)
+    used[vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).astype(numpy.int64)] = True
+    dull = used.copy()
+    if emitting is not None and numpy.any(used & ~numpy.asarray(emitting, dtype=bool)):
+        dull &= ~numpy.asarray(emitting, dtype=bool)
+    return percentile_exposure(values[dull] @ LUMINANCE, numpy.ones(int(dull.sum())), percentile, white)
 
 
 def display_colours(radiosity, exposure):
@@ -299,16 +329,28 @@ def _flat_actor(mesh, colours, name, cull="back"):
     copy = vtkPolyData()
     copy.ShallowCopy(mesh)
     copy.GetCellData().AddArray(_colour_array(colours, name))
+    return _direct_colour_actor(copy, name, False, cull)
+
+
+def _direct_colour_actor(mesh, name, on_points, cull):
+    """An actor drawing ``mesh`` in its uint8 RGB array ``name`` (point data, interpolated by
+    Gouraud, when ``on_points``; cell data, flat, otherwise), unlit; ``cull`` as for _flat_actor."""
     mapper = vtkPolyDataMapper()
-    mapper.SetInputData(copy)
-    mapper.SetScalarModeToUseCellFieldData()
+    mapper.SetInputData(mesh)
+    if on_points:
+        mapper.SetScalarModeToUsePointFieldData()
+    else:
+        mapper.SetScalarModeToUseCellFieldData()
     mapper.SelectColorArray(name)
     mapper.SetColorModeToDirectScalars()  # MapScalars off: the bytes are the colours
     mapper.ScalarVisibilityOn()
     actor = vtkActor()
     actor.SetMapper(mapper)
     prop = actor.GetProperty()
-    prop.SetInterpolationToFlat()
+    if on_points:
+        prop.SetInterpolationToGouraud()
+    else:
+        prop.SetInterpolationToFlat()
     prop.SetAmbient(1.0)
     prop.SetDiffuse(0.0)
     prop.SetSpecular(0.0)
@@ -337,6 +379,23 @@ def radiosity_scene(mesh, camera=None, size=(800, 800), exposure=None, array_nam
     back = _cell_rgb(mesh, array_name + "Back")
     if back is not None:
         renderer.AddActor(_flat_actor(mesh, display_colours(back, exposure), "DisplayColourBack", "front"))
+    renderer.SetBackground(0.0, 0.0, 0.0)
+    _apply_camera(renderer, camera)
+    return _window(renderer, size)
+
+
+def point_colour_scene(mesh, camera=None, size=(800, 800), array_name="RadiosityColor"):
+    """A render window showing the output of vtkRadiosityToPoints: its uint8 RGB point array
+    ``array_name`` interpolated smoothly (Gouraud) over each face, unlit, backs culled."""
+    from vtkmodules.vtkCommonDataModel import vtkPolyData
+
+    if mesh.GetPointData().GetArray(array_name) is None:
+        raise ValueError(f"the mesh has no point array {array_name!r}")
+    copy = vtkPolyData()
+    copy.ShallowCopy(mesh)
+    actor = _direct_colour_actor(copy, array_name, True, "back")
+    renderer = vtkRenderer()
+    renderer.AddActor(actor)
     renderer.SetBackground(0.0, 0.0, 0.0)
     _apply_camera(renderer, camera)
     return _window(renderer, size)
