@@ -6,6 +6,7 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.cxx"
     "${fcr_filters_dir}/vtkPolyDataTriangles.cxx"
     "${fcr_filters_dir}/vtkRadiosityToPoints.cxx"
+    "${fcr_filters_dir}/vtkSelectedCellArray.cxx"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.cxx"
   HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.h"
@@ -13,7 +14,8 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkVectorRadiositySolve.h"
   PRIVATE_HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"
-    "${fcr_filters_dir}/vtkPolyDataTriangles.h")
+    "${fcr_filters_dir}/vtkPolyDataTriangles.h"
+    "${fcr_filters_dir}/vtkSelectedCellArray.h")
 vtk_module_include(FaceClusterRadiosity::Filters
   PUBLIC "$<BUILD_INTERFACE:${fcr_filters_dir}>")
 vtk_module_link(FaceClusterRadiosity::Filters PRIVATE fcrCore)

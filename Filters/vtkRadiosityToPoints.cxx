@@ -1,5 +1,7 @@
 #include "vtkRadiosityToPoints.h"
 
+#include "vtkSelectedCellArray.h"
+
 #include "vtkPolyDataTriangles.h"
 
 #include "VertexRadiosity.h"
@@ -104,15 +106,9 @@ int vtkRadiosityToPoints::RequestData(
     output->Initialize();
     return 1;
   }
-  const char* selected = nullptr;
-  if (vtkInformation* info = this->GetInputArrayInformation(0))
-  {
-    selected = info->Get(vtkDataObject::FIELD_NAME());
-  }
-  const std::string name = selected ? selected : RadiosityArrayName();
-  int association = -1;
-  vtkDataArray* cellRadiosity = this->GetInputArrayToProcess(0, original, association);
-  if (!cellRadiosity || association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+  std::string name;
+  vtkDataArray* cellRadiosity = vtkSelectedCellArray::Get(this, 0, original, RadiosityArrayName(), name);
+  if (!cellRadiosity)
   {
     vtkErrorMacro("The input has no cell array '" << name << "' (radiosity per face, 3 components): apply "
                   << "VectorRadiositySolve (vtkVectorRadiositySolve) first, or select another cell array.");

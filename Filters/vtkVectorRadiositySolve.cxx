@@ -1,5 +1,7 @@
 #include "vtkVectorRadiositySolve.h"
 
+#include "vtkSelectedCellArray.h"
+
 #include "vtkFaceClusterHierarchyArrays.h"
 #include "vtkPolyDataTriangles.h"
 
@@ -265,15 +267,6 @@ const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
   return this->TransferMode == SCALAR ? "Scalar" : "Vector";
 }
 
-namespace
-{
-/// The name an input array is selected by, for messages.
-std::string SelectedName(vtkInformation* info, const char* fallback)
-{
-  const char* name = info ? info->Get(vtkDataObject::FIELD_NAME()) : nullptr;
-  return name ? name : fallback;
-}
-}
 
 bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials)
 {
@@ -296,10 +289,9 @@ bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMate
   };
   for (const Material& m : wanted)
   {
-    const std::string name = SelectedName(this->GetInputArrayInformation(m.ArrayIndex), m.Default);
-    int association = -1;
-    vtkDataArray* array = this->GetInputArrayToProcess(m.ArrayIndex, input, association);
-    if (!array || association != vtkDataObject::FIELD_ASSOCIATION_CELLS)
+    std::string name;
+    vtkDataArray* array = vtkSelectedCellArray::Get(this, m.ArrayIndex, input, m.Default, name);
+    if (!array)
     {
       vtkErrorMacro("The input has no cell array '" << name << "' (" << m.Role
                                                      << ", 1 or 3 components per face); add it or select another.");

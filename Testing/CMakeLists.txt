@@ -42,6 +42,16 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: the whole pipeline written as a pvpython script, no filter updated before the next.
+add_test(NAME ParaView.TestScriptPipeline
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestScriptPipeline.py"
+    "$<TARGET_FILE:FaceClusterRadiosity>" "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp")
+set_tests_properties(ParaView.TestScriptPipeline PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
 # The hierarchy benchmark (run by hand, see Documentation/hierarchy-benchmark.md), and a small
 # smoke run of it so it cannot rot.
 add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)
