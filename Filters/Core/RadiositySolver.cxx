@@ -73,17 +73,6 @@ void RadiositySolver::OpenWithEstimate(Index e)
     child.ScalarPower = child.Area * b;
     child.Power = child.NormalSum * b.transpose();
   }
-  for (int i = 0; i < count; ++i)
-  {
-    switch (elements[parent.FirstChild + i].Kind)
-    {
-      case ElementKind::VolumeCluster: ++this->Stats.VolumeClusterElements; break;
-      case ElementKind::FaceCluster: ++this->Stats.FaceClusterElements; break;
-      case ElementKind::Face: ++this->Stats.FaceElements; break;
-      case ElementKind::SubFace: ++this->Stats.SubFaceElements; break;
-      case ElementKind::BothSides: break;
-    }
-  }
 }
 
 bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
@@ -459,13 +448,6 @@ bool RadiositySolver::Solve(const Progress& progress)
   this->Estimator =
     std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed);
   TransportElements& elements = *this->Hierarchy;
-  switch (elements[TransportElements::Root].Kind)
-  {
-    case ElementKind::VolumeCluster: ++this->Stats.VolumeClusterElements; break;
-    case ElementKind::FaceCluster: ++this->Stats.FaceClusterElements; break;
-    case ElementKind::Face: ++this->Stats.FaceElements; break;
-    default: break;
-  }
   this->PushPull(TransportElements::Root, DirectionalIrradiance());
   if (elements[TransportElements::Root].IsCluster())
   {
@@ -541,6 +523,14 @@ bool RadiositySolver::Solve(const Progress& progress)
   {
     this->Stats.Links += static_cast<std::int64_t>(elements[e].Links.size());
     this->Stats.SelfLinks += elements[e].SelfLinkOpen ? 1 : 0;
+    switch (elements[e].Kind)
+    {
+      case ElementKind::VolumeCluster: ++this->Stats.VolumeClusterElements; break;
+      case ElementKind::FaceCluster: ++this->Stats.FaceClusterElements; break;
+      case ElementKind::Face: ++this->Stats.FaceElements; break;
+      case ElementKind::SubFace: ++this->Stats.SubFaceElements; break;
+      case ElementKind::BothSides: break;
+    }
     if (elements[e].Side > 0 && (elements[e].Kind == ElementKind::FaceCluster || elements[e].Kind == ElementKind::Face))
     {
       ++this->Stats.HierarchyNodesTouched;

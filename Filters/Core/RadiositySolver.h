@@ -4,12 +4,13 @@
 /// hierarchical radiosity with irradiance and power vectors over the face cluster hierarchy.
 ///
 ///   push-pull(emission)
-///   repeat { refine(eps); repeat { gather; push-pull } until the power settles }
-///   until refinement changes no link
-///   post-process: each leaf's irradiance vector lights all its input faces
+///   repeat { refine(eps); gather; push-pull }
+///   until refinement changed no link and the total power settled
+///   post-process: each leaf's irradiance vectors light all its input faces
 ///
-/// Gather: Delta E_i = sum_j v_ij m_ij max(0, -m_ij . P_j) per colour channel. Push-pull: E
-/// flows down unchanged, P is summed up; at a leaf P = S (rho max(S_hat . E, 0) + e). A face
+/// Gather: Delta E_i = sum_j v_ij m_ij max(0, -m_ij . P_j) per colour channel, kept apart by
+/// direction class (DirectionalIrradiance). Push-pull: E flows down unchanged, P is summed up;
+/// at a leaf P = S (rho max(S_hat . E, 0) + e). A face
 /// emits and reflects on the side its normal points to (both sides when TwoSided).
 
 #include "LinkEstimator.h"
