@@ -4,7 +4,9 @@
 
 #include "vtkPolyDataTriangles.h"
 
+#include "RefinedVertexRadiosity.h"
 #include "VertexRadiosity.h"
+#include "vtkVectorRadiositySolve.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -12,6 +14,8 @@
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -41,6 +45,7 @@ vtkRadiosityToPoints::vtkRadiosityToPoints()
   , Exposure(0.0)
   , Gamma(SRGB)
   , GammaValue(2.2)
+  , RefinedMesh(false)
 {
   this->SetReflectanceArrayName("Reflectance");
   this->SetEmissionArrayName("Emission");
@@ -198,45 +203,15 @@ int vtkRadiosityToPoints::RequestData(
   }
   this->UpdateProgress(0.7);
 
-  // Points: the input's, then the split copies; point data copied the same way.
-  const vtkIdType outputPoints = static_cast<vtkIdType>(result.PointSource.size());
-  vtkNew<vtkPoints> points;
-  points->SetDataType(input->GetPoints()->GetDataType());
-  points->SetNumberOfPoints(outputPoints);
-  vtkPointData* inPD = input->GetPointData();
-  vtkNew<vtkPointData> outPD;
-  outPD->CopyAllocate(inPD, outputPoints);
-  for (vtkIdType p = 0; p < outputPoints; ++p)
-  {
-    const vtkIdType source = result.PointSource[p];
-    points->SetPoint(p, input->GetPoint(source));
-    outPD->CopyData(inPD, source, p);
-  }
-  outPD->RemoveArray(RadiosityArrayName());
-  outPD->RemoveArray(ColorArrayName());
-
-  vtkNew<vtkIdTypeArray> offsets, connectivity;
-  offsets->SetNumberOfTuples(faces + 1);
-  connectivity->SetNumberOfTuples(3 * faces);
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    offsets->SetValue(f, 3 * f);
-    for (int k = 0; k < 3; ++k)
-    {
-      connectivity->SetValue(3 * f + k, result.Triangles[f][k]);
-    }
-  }
-  offsets->SetValue(faces, 3 * faces);
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-
-  // Exposure over the points that belong to faces, emitters left out.
+  // Exposure over the points that belong to faces, emitters left out (the coarse points, so
+  // that the refined mesh is drawn with the same exposure).
   double exposure = this->Exposure;
+  const vtkIdType coarsePoints = static_cast<vtkIdType>(result.PointSource.size());
   if (!(exposure > 0.0))
   {
     std::vector<fcr::Vector3> used;
     std::vector<char> emitting;
-    for (vtkIdType p = 0; p < outputPoints; ++p)
+    for (vtkIdType p = 0; p < coarsePoints; ++p)
     {
       const fcr::Index face = result.PointFace[p];
       if (face < 0)
@@ -253,6 +228,84 @@ int vtkRadiosityToPoints::RequestData(
     }
     exposure = fcr::AutomaticExposure(used, emitting);
   }
+
+  fcr::RefinedMesh refined;
+  bool useRefined = false;
+  if (this->RefinedMesh)
+  {
+    std::vector<fcr::RefinedPiece> pieces;
+    std::string why;
+    if (!this->ReadSubFaces(input, needsTriangles, name, pieces, why))
+    {
+      vtkWarningMacro("RefinedMesh: " << why << "; the output is the unrefined mesh.");
+    }
+    else
+    {
+      try
+      {
+        refined = fcr::BuildRefinedMesh(mesh, result, pieces, settings);
+        useRefined = true;
+      }
+      catch (const std::exception& e)
+      {
+        vtkWarningMacro("RefinedMesh: the sub-face arrays do not fit the mesh (" << e.what()
+                                                                                 << "); the output is the unrefined mesh.");
+      }
+    }
+  }
+  this->UpdateProgress(0.85);
+
+  // Points: the input's, then the split copies (their data copied), then the refined mesh's new
+  // points (their data interpolated in their face).
+  const vtkIdType outputPoints = useRefined ? static_cast<vtkIdType>(refined.Points.size()) : coarsePoints;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(input->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(outputPoints);
+  vtkPointData* inPD = input->GetPointData();
+  vtkNew<vtkPointData> outPD;
+  outPD->InterpolateAllocate(inPD, outputPoints);
+  vtkNew<vtkIdList> corners;
+  corners->SetNumberOfIds(3);
+  for (vtkIdType p = 0; p < outputPoints; ++p)
+  {
+    if (p < coarsePoints)
+    {
+      const vtkIdType source = result.PointSource[p];
+      points->SetPoint(p, input->GetPoint(source));
+      outPD->CopyData(inPD, source, p);
+      continue;
+    }
+    points->SetPoint(p, refined.Points[p].data());
+    const fcr::Index face = refined.NewPointFace[p - coarsePoints];
+    const std::array<float, 3>& w = refined.NewPointWeights[p - coarsePoints];
+    double weights[3] = { w[0], w[1], w[2] };
+    for (int k = 0; k < 3; ++k)
+    {
+      corners->SetId(k, mesh.Triangles[face][k]);
+    }
+    outPD->InterpolatePoint(inPD, p, corners, weights);
+  }
+  outPD->RemoveArray(RadiosityArrayName());
+  outPD->RemoveArray(ColorArrayName());
+
+  const std::vector<fcr::Triangle>& triangles = useRefined ? refined.Triangles : result.Triangles;
+  const vtkIdType cells = static_cast<vtkIdType>(triangles.size());
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfTuples(cells + 1);
+  connectivity->SetNumberOfTuples(3 * cells);
+  for (vtkIdType f = 0; f < cells; ++f)
+  {
+    offsets->SetValue(f, 3 * f);
+    for (int k = 0; k < 3; ++k)
+    {
+      connectivity->SetValue(3 * f + k, triangles[f][k]);
+    }
+  }
+  offsets->SetValue(cells, 3 * cells);
+  vtkNew<vtkCellArray> polys;
+  polys->SetData(offsets, connectivity);
+
+  const std::vector<fcr::Vector3>& pointRadiosity = useRefined ? refined.Radiosity : result.Radiosity;
   vtkNew<vtkDoubleArray> radiosity;
   radiosity->SetName(RadiosityArrayName());
   radiosity->SetNumberOfComponents(3);
@@ -264,8 +317,8 @@ int vtkRadiosityToPoints::RequestData(
   const fcr::GammaMode gamma = this->Gamma == POWER ? fcr::GammaMode::Power : fcr::GammaMode::SRGB;
   for (vtkIdType p = 0; p < outputPoints; ++p)
   {
-    radiosity->SetTypedTuple(p, result.Radiosity[p].data());
-    const std::array<std::uint8_t, 3> rgb = fcr::DisplayColour(result.Radiosity[p], exposure, gamma, this->GammaValue);
+    radiosity->SetTypedTuple(p, pointRadiosity[p].data());
+    const std::array<std::uint8_t, 3> rgb = fcr::DisplayColour(pointRadiosity[p], exposure, gamma, this->GammaValue);
     colours->SetTypedTuple(p, rgb.data());
   }
   outPD->AddArray(radiosity);
@@ -275,16 +328,114 @@ int vtkRadiosityToPoints::RequestData(
   output->SetPoints(points);
   output->SetPolys(polys);
   output->GetPointData()->ShallowCopy(outPD);
-  output->GetCellData()->ShallowCopy(input->GetCellData());
+  if (useRefined)
+  {
+    this->RefinedCellData(input, refined, output->GetCellData());
+  }
+  else
+  {
+    output->GetCellData()->ShallowCopy(input->GetCellData());
+  }
   output->GetFieldData()->ShallowCopy(input->GetFieldData());
   output->GetFieldData()->RemoveArray(ExposureArrayName());
   vtkNew<vtkDoubleArray> exposureArray;
   exposureArray->SetName(ExposureArrayName());
   exposureArray->InsertNextValue(exposure);
   output->GetFieldData()->AddArray(exposureArray);
-  vtkDebugMacro("Vertex radiosity: " << faces << " faces, " << outputPoints << " points (" << result.SplitPoints
-                                     << " from splits), exposure " << exposure);
+  vtkDebugMacro("Vertex radiosity: " << faces << " faces, " << cells << " output triangles, " << outputPoints
+                                     << " points (" << result.SplitPoints << " from splits), exposure " << exposure);
   return 1;
+}
+
+bool vtkRadiosityToPoints::ReadSubFaces(vtkPolyData* input, bool triangulated, const std::string& radiosityName,
+  std::vector<fcr::RefinedPiece>& pieces, std::string& why) const
+{
+  vtkFieldData* fd = input->GetFieldData();
+  vtkDataArray* faces = fd->GetArray(vtkVectorRadiositySolve::SubFaceFaceArrayName());
+  vtkDataArray* corners = fd->GetArray(vtkVectorRadiositySolve::SubFaceCornersArrayName());
+  vtkDataArray* values = fd->GetArray(vtkVectorRadiositySolve::SubFaceRadiosityArrayName());
+  if (!faces || !corners || !values)
+  {
+    why = "the input has no sub-face field arrays (SubFace*); light it with VectorRadiositySolve "
+          "(vtkVectorRadiositySolve)";
+    return false;
+  }
+  if (radiosityName != vtkVectorRadiositySolve::RadiosityArrayName())
+  {
+    why = "the sub-faces carry the solver's '" + std::string(vtkVectorRadiositySolve::RadiosityArrayName()) +
+      "', not the selected cell array '" + radiosityName + "'";
+    return false;
+  }
+  if (triangulated)
+  {
+    why = "the input is not all triangles, so its faces are not the solver's";
+    return false;
+  }
+  const vtkIdType count = faces->GetNumberOfTuples();
+  if (faces->GetNumberOfComponents() != 1 || corners->GetNumberOfComponents() != 9 ||
+    values->GetNumberOfComponents() != 3 || corners->GetNumberOfTuples() != count ||
+    values->GetNumberOfTuples() != count)
+  {
+    why = "the sub-face field arrays do not have one tuple per sub-face (1, 9 and 3 components)";
+    return false;
+  }
+  pieces.resize(count);
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    fcr::RefinedPiece& piece = pieces[i];
+    piece.Face = static_cast<fcr::Index>(faces->GetComponent(i, 0));
+    for (int k = 0; k < 9; ++k)
+    {
+      piece.Barycentric[k / 3][k % 3] = static_cast<float>(corners->GetComponent(i, k));
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      piece.Radiosity[c] = values->GetComponent(i, c);
+    }
+  }
+  return true;
+}
+
+void vtkRadiosityToPoints::RefinedCellData(vtkPolyData* input, const fcr::RefinedMesh& refined, vtkCellData* out) const
+{
+  vtkCellData* in = input->GetCellData();
+  const vtkIdType cells = static_cast<vtkIdType>(refined.Triangles.size());
+  out->CopyAllocate(in, cells);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    out->CopyData(in, refined.TriangleFace[c], c);
+  }
+  // The sub-faces' own solution replaces their face's.
+  vtkFieldData* fd = input->GetFieldData();
+  const std::pair<const char*, const char*> replaced[2] = {
+    { vtkVectorRadiositySolve::RadiosityArrayName(), vtkVectorRadiositySolve::SubFaceRadiosityArrayName() },
+    { vtkVectorRadiositySolve::IrradianceArrayName(), vtkVectorRadiositySolve::SubFaceIrradianceArrayName() }
+  };
+  for (const auto& names : replaced)
+  {
+    vtkDataArray* target = out->GetArray(names.first);
+    vtkDataArray* source = fd->GetArray(names.second);
+    if (!target || !source || target->GetNumberOfComponents() != 3 || source->GetNumberOfComponents() != 3)
+    {
+      continue;
+    }
+    for (vtkIdType c = 0; c < cells; ++c)
+    {
+      const fcr::Index piece = refined.TrianglePiece[c];
+      if (piece >= 0 && piece < source->GetNumberOfTuples())
+      {
+        target->SetTuple(c, source->GetTuple(piece));
+      }
+    }
+  }
+  vtkNew<vtkIdTypeArray> ids;
+  ids->SetName(InputFaceIdArrayName());
+  ids->SetNumberOfTuples(cells);
+  for (vtkIdType c = 0; c < cells; ++c)
+  {
+    ids->SetValue(c, refined.TriangleFace[c]);
+  }
+  out->AddArray(ids);
 }
 
 void vtkRadiosityToPoints::PrintSelf(ostream& os, vtkIndent indent)
@@ -298,4 +449,5 @@ void vtkRadiosityToPoints::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Exposure: " << this->Exposure << "\n";
   os << indent << "Gamma: " << (this->Gamma == POWER ? "Power" : "SRGB") << "\n";
   os << indent << "GammaValue: " << this->GammaValue << "\n";
+  os << indent << "RefinedMesh: " << (this->RefinedMesh ? "On" : "Off") << "\n";
 }

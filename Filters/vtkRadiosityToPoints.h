@@ -31,12 +31,22 @@
 #include "FaceClusterRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for ReadSubFaces
+#include <vector> // for ReadSubFaces
+
+class vtkCellData;
+namespace fcr
+{
+struct RefinedPiece;
+struct RefinedMesh;
+}
+
 class FACECLUSTERRADIOSITYFILTERS_EXPORT vtkRadiosityToPoints : public vtkPolyDataAlgorithm
 {
 public:
   /**
    * Construct with FeatureAngle 30, Weighting ANGLE, Exposure 0 (automatic), Gamma SRGB,
-   * GammaValue 2.2, radiosity from the cell array "Radiosity", materials from "Reflectance" and
+   * GammaValue 2.2, RefinedMesh off, radiosity from the cell array "Radiosity", materials from "Reflectance" and
    * "Emission".
    */
   static vtkRadiosityToPoints* New();
@@ -109,7 +119,24 @@ public:
   vtkGetMacro(GammaValue, double);
   ///@}
 
+  ///@{
+  /**
+   * Output the solution's refined mesh (default off): every input face that the solver split
+   * into sub-faces is replaced by those sub-faces as cells (their own Radiosity and Irradiance,
+   * the face's other cell data, and the cell array "InputFaceId" naming the input face of every
+   * output cell), so a shadow edge inside a big face shows. The new points take the weighted
+   * mean of the sub-faces around them, shared with the neighbouring face's sub-faces where no
+   * crease or material edge separates them; the faces' own corners keep their values. Needs
+   * the sub-face field arrays of vtkVectorRadiositySolve (SubFace*) and its "Radiosity" as the
+   * selected array; without them the output is the unrefined mesh, with a warning.
+   */
+  vtkSetMacro(RefinedMesh, bool);
+  vtkGetMacro(RefinedMesh, bool);
+  vtkBooleanMacro(RefinedMesh, bool);
+  ///@}
+
   static const char* RadiosityArrayName() { return "Radiosity"; }
+  static const char* InputFaceIdArrayName() { return "InputFaceId"; }
   static const char* ColorArrayName() { return "RadiosityColor"; }
   static const char* ExposureArrayName() { return "RadiosityToPointsExposure"; }
 
@@ -126,8 +153,15 @@ protected:
   double Exposure;
   int Gamma;
   double GammaValue;
+  bool RefinedMesh;
 
 private:
+  /// The solver's sub-faces of the input, or false and why not.
+  bool ReadSubFaces(vtkPolyData* input, bool triangulated, const std::string& radiosityName,
+    std::vector<fcr::RefinedPiece>& pieces, std::string& why) const;
+  /// The input's cell data on the refined mesh's cells, with the sub-faces' own solution.
+  void RefinedCellData(vtkPolyData* input, const fcr::RefinedMesh& refined, vtkCellData* out) const;
+
   vtkRadiosityToPoints(const vtkRadiosityToPoints&) = delete;
   void operator=(const vtkRadiosityToPoints&) = delete;
 };

@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -89,6 +90,41 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
 }
 
 /// Removes what an earlier solve left on the data (a solved mesh may be solved again).
+/// The sub-face leaves on the front side as field arrays (see SubFaceFaceArrayName).
+void AddSubFaceArrays(const fcr::RadiositySolver& solver, vtkFieldData* fd)
+{
+  vtkNew<vtkIdTypeArray> faces;
+  faces->SetName(vtkVectorRadiositySolve::SubFaceFaceArrayName());
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName(vtkVectorRadiositySolve::SubFaceCornersArrayName());
+  corners->SetNumberOfComponents(9);
+  vtkNew<vtkDoubleArray> radiosity, irradiance;
+  radiosity->SetName(vtkVectorRadiositySolve::SubFaceRadiosityArrayName());
+  irradiance->SetName(vtkVectorRadiositySolve::SubFaceIrradianceArrayName());
+  radiosity->SetNumberOfComponents(3);
+  irradiance->SetNumberOfComponents(3);
+  for (const fcr::RadiositySolver::RefinedPiece& piece : solver.RefinedPieces)
+  {
+    if (piece.Side < 0)
+    {
+      continue;
+    }
+    faces->InsertNextValue(piece.Face);
+    float weights[9];
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy(piece.Barycentric[k].begin(), piece.Barycentric[k].end(), weights + 3 * k);
+    }
+    corners->InsertNextTypedTuple(weights);
+    radiosity->InsertNextTypedTuple(piece.Radiosity.data());
+    irradiance->InsertNextTypedTuple(piece.Irradiance.data());
+  }
+  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ faces, corners, radiosity, irradiance })
+  {
+    fd->AddArray(array);
+  }
+}
+
 void RemoveSolveArrays(vtkPolyData* output)
 {
   vtkFieldData* fd = output->GetFieldData();
@@ -100,6 +136,12 @@ void RemoveSolveArrays(vtkPolyData* output)
     {
       fd->RemoveArray(i);
     }
+  }
+  for (const char* name : { vtkVectorRadiositySolve::SubFaceFaceArrayName(),
+         vtkVectorRadiositySolve::SubFaceCornersArrayName(), vtkVectorRadiositySolve::SubFaceRadiosityArrayName(),
+         vtkVectorRadiositySolve::SubFaceIrradianceArrayName() })
+  {
+    fd->RemoveArray(name);
   }
   vtkCellData* cd = output->GetCellData();
   for (const char* name :
@@ -418,6 +460,7 @@ int vtkVectorRadiositySolve::RequestData(
     fcr::RadiosityStatistics s = solver.Statistics();
     s.SetupSeconds += raySceneSeconds;
     AddStatistics(s, output->GetFieldData());
+    AddSubFaceArrays(solver, output->GetFieldData());
     BuildElementsOutput(solver, mesh, elementsOutput);
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);

@@ -184,6 +184,17 @@ public:
   static const char* RadiosityBackArrayName() { return "RadiosityBack"; }
   static const char* IrradianceBackArrayName() { return "IrradianceBack"; }
   /**
+   * Field arrays with the solution's sub-faces (one tuple per sub-face leaf on the side the
+   * normal points to): the input face it lies in (id type), its corners as barycentric weights
+   * of that face's corners (9 floats: corner 0's three weights, then corner 1's, corner 2's),
+   * and its radiosity and irradiance (3 doubles each). vtkRadiosityToPoints turns them into the
+   * refined mesh (RefinedMesh on).
+   */
+  static const char* SubFaceFaceArrayName() { return "SubFaceInputFace"; }
+  static const char* SubFaceCornersArrayName() { return "SubFaceCorners"; }
+  static const char* SubFaceRadiosityArrayName() { return "SubFaceRadiosity"; }
+  static const char* SubFaceIrradianceArrayName() { return "SubFaceIrradiance"; }
+  /**
    * Prefix of the field arrays holding the solve's statistics.
    */
   static const char* StatisticsPrefix() { return "RadiositySolve"; }

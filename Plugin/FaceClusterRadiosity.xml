@@ -316,6 +316,15 @@
           is split there, so corners of rooms and edges of boxes stay sharp.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RefinedMesh" command="SetRefinedMesh" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Output the solution's refined mesh: every face the solver split into sub-faces is replaced by them
+          as cells (with their own Radiosity and Irradiance, the face's other cell data and the cell array
+          InputFaceId), so a shadow edge inside a big face shows. Off: the input's faces, one value each.
+          Needs the SubFace field arrays of Vector Radiosity Solve and its Radiosity as the radiosity array.
+        </Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Exposure" command="SetExposure" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
@@ -362,6 +371,7 @@
         <Property name="RadiosityArray"/>
         <Property name="Weighting"/>
         <Property name="FeatureAngle"/>
+        <Property name="RefinedMesh"/>
         <Property name="ReflectanceArrayName"/>
         <Property name="EmissionArrayName"/>
       </PropertyGroup>

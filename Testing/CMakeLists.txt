@@ -13,6 +13,7 @@ add_executable(fcrCoreTests
   Core/TestOrientedBox.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
+  Core/TestRefinedVertexRadiosity.cxx
   Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
@@ -24,7 +25,7 @@ set(fcr_python_env
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine
-    TestClusterImage)
+    TestClusterImage TestRefinedMesh TestRadiosityImages)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

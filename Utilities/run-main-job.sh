@@ -12,7 +12,7 @@ build_dir="${FCR_BUILD_DIR:-$source_dir/build}"
 
 # Rendering needs an X server; without a display, xvfb-run provides one.
 run_with_display() {
-  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a "$@"; fi
+  if [ -n "${DISPLAY:-}" ]; then "$@"; else xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" "$@"; fi
 }
 mkdir -p "$source_dir/out"
 PYTHONPATH="$build_dir/python${PYTHONPATH:+:$PYTHONPATH}" run_with_display /usr/bin/python3 -m fcr hierarchy \

@@ -11,6 +11,7 @@ add_library(fcrCore STATIC
   OrientedBox.cxx
   PointTriangleFormFactor.cxx
   RadiositySolver.cxx
+  RefinedVertexRadiosity.cxx
   TransportElements.cxx
   TriangleMesh.cxx
   VertexRadiosity.cxx

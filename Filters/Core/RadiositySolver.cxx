@@ -388,7 +388,10 @@ void RadiositySolver::PostProcess()
       }
     },
     this->Settings.ThreadCount, 64);
-  // Sub-faces: a face refined below its own level gets the area-weighted mean of its pieces.
+  // Sub-faces: a face refined below its own level gets the area-weighted mean of its pieces,
+  // and each piece is kept (with where it lies in its face) for a refined output mesh.
+  this->RefinedPieces.clear();
+  this->RefinedPieces.reserve(subFaceLeaves.size());
   for (const LitLeaf& lit : subFaceLeaves)
   {
     const TransportElement& leaf = elements[lit.Element];
@@ -400,9 +403,10 @@ void RadiositySolver::PostProcess()
     }
     const double weight = leaf.Area / area;
     const Vector3 h = irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
+    const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
-    (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] +=
-      weight * Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
+    (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;
+    this->RefinedPieces.push_back({ f, leaf.Side, elements.Barycentric(lit.Element), b, h });
   }
 
   double absorbed = 0.0;

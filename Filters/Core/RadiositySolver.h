@@ -18,6 +18,7 @@
 #include "RayCaster.h"
 #include "TransportElements.h"
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -43,6 +44,19 @@ public:
   /// Per input face, per colour channel: radiosity B (W per unit area) and irradiance H on the
   /// side the normal points to; the Back arrays hold the other side when TwoSided.
   LargeVector<Vector3> Radiosity, Irradiance, RadiosityBack, IrradianceBack;
+
+  /// A leaf of the solution below an input face: one of the face's regular 4-way sub-triangles.
+  struct RefinedPiece
+  {
+    Index Face;
+    int Side; ///< +1: the side the normal points to; -1: the back (TwoSided)
+    /// Barycentric coordinates of the piece's corners in the face (weights of the face's
+    /// corners 0, 1, 2); dyadic fractions, so exact in float down to 2^-23.
+    std::array<std::array<float, 3>, 3> Barycentric;
+    Vector3 Radiosity, Irradiance;
+  };
+  /// The sub-face leaves, in element order; the face arrays above hold their area-weighted means.
+  std::vector<RefinedPiece> RefinedPieces;
 
   const RadiosityStatistics& Statistics() const { return this->Stats; }
   const TransportElements& Elements() const { return *this->Hierarchy; }

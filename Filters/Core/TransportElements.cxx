@@ -255,6 +255,29 @@ int TransportElements::Open(Index e)
   return count;
 }
 
+std::array<std::array<float, 3>, 3> TransportElements::Barycentric(Index e) const
+{
+  using Corners3 = std::array<std::array<float, 3>, 3>;
+  const TransportElement& element = this->Elements[e];
+  if (element.Kind != ElementKind::SubFace)
+  {
+    return Corners3{ { { 1.0f, 0.0f, 0.0f }, { 0.0f, 1.0f, 0.0f }, { 0.0f, 0.0f, 1.0f } } };
+  }
+  // The child's corners from its parent's, in the order Open makes them.
+  const Corners3 c = this->Barycentric(element.Parent);
+  auto mid = [](const std::array<float, 3>& a, const std::array<float, 3>& b) {
+    return std::array<float, 3>{ 0.5f * (a[0] + b[0]), 0.5f * (a[1] + b[1]), 0.5f * (a[2] + b[2]) };
+  };
+  const std::array<float, 3> ab = mid(c[0], c[1]), bc = mid(c[1], c[2]), ca = mid(c[2], c[0]);
+  switch (e - this->Elements[element.Parent].FirstChild)
+  {
+    case 0: return Corners3{ c[0], ab, ca };
+    case 1: return Corners3{ ab, c[1], bc };
+    case 2: return Corners3{ ca, bc, c[2] };
+    default: return Corners3{ ab, bc, ca };
+  }
+}
+
 void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals) const
 {
   // Rank-1 lattice of the R2 sequence (plastic constant), shifted by a random offset:

@@ -120,6 +120,9 @@ public:
 
   /// The corners of a face or sub-face element.
   std::array<Vector3, 3> Corners(Index e) const;
+  /// Where a face or sub-face element's corners lie in its input face: barycentric weights of
+  /// the face's corners 0, 1, 2 (the identity for a face). Exact: the splits halve edges.
+  std::array<std::array<float, 3>, 3> Barycentric(Index e) const;
 
   const TriangleMesh& Mesh;
   const FaceClusterTree& Tree;

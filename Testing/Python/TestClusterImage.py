@@ -5,14 +5,12 @@ Needs an X server (ctest runs under xvfb-run). With --write-baseline PATH the pi
 there instead, to be looked at before it replaces the baseline."""
 import os
 import sys
-import tempfile
 import unittest
-
-from vtkmodules.vtkTestingRendering import vtkTesting
 
 from fcr import rendering, vtkFaceClusterHierarchy
 
 import meshes
+from images import image_error
 
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
@@ -32,27 +30,16 @@ def render_window(cluster_count=60):
     return rendering.cluster_scene(hierarchy.GetOutput(), size=(400, 400))
 
 
-def image_error(window, baseline):
-    """vtkTesting's comparison of the window against a baseline PNG: returns (passed, error)."""
-    testing = vtkTesting()
-    for argument in ("-V", baseline, "-T", tempfile.gettempdir()):
-        testing.AddArgument(argument)
-    testing.SetRenderWindow(window)
-    window.Render()
-    result = testing.RegressionTest(THRESHOLD)
-    return result == vtkTesting.PASSED, testing.GetImageDifference()
-
-
 class ClusterImage(unittest.TestCase):
     def test_matches_baseline(self):
-        passed, error = image_error(render_window(), BASELINE)
+        passed, error = image_error(render_window(), BASELINE, THRESHOLD)
         print(f"image difference {error:.3f} (threshold {THRESHOLD})")
         self.assertTrue(passed, f"the rendering differs from {BASELINE} by {error}")
 
     def test_comparison_catches_a_different_clustering(self):
         # Guard against a comparison that passes anything.
         with meshes.quiet_pipeline():
-            passed, error = image_error(render_window(cluster_count=59), BASELINE)
+            passed, error = image_error(render_window(cluster_count=59), BASELINE, THRESHOLD)
         self.assertFalse(passed)
         self.assertGreater(error, 3 * THRESHOLD)
 

@@ -151,6 +151,7 @@ def _points(args, solver):
     to_points.SetReflectanceArrayName(args.reflectance)
     to_points.SetEmissionArrayName(args.emission)
     to_points.SetFeatureAngle(args.feature_angle)
+    to_points.SetRefinedMesh(args.refined)
     if args.exposure is not None:
         to_points.SetExposure(args.exposure)
     seconds = _update(to_points, "Vertex radiosity", True)
@@ -261,6 +262,9 @@ def build_parser():
                             "percentile of non-emitting points, by count, unless --exposure)")
     solve.add_argument("--feature-angle", type=float, default=30.0,
                        help="with --points: faces meeting at a sharper angle (degrees) are not averaged (default 30)")
+    solve.add_argument("--refined", action="store_true",
+                       help="with --points: write the solution's refined mesh, the solver's sub-faces as cells (cell "
+                            "array InputFaceId names their input face), so shadows inside big faces show")
     solve.add_argument("--elements-png", metavar="PNG",
                        help="also render the transport elements to this PNG: neighbouring elements in different "
                             "colours, their outlines in thin lines, to see where the solver refined")

@@ -130,15 +130,20 @@ def _window(renderer, size):
     return window
 
 
-def save_png(window, path):
+def window_image(window):
+    """Renders the window and returns its picture as vtkImageData (RGB)."""
     window.Render()
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.ReadFrontBufferOff()
     grab.Update()
+    return grab.GetOutput()
+
+
+def save_png(window, path):
     writer = vtkPNGWriter()
     writer.SetFileName(path)
-    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetInputData(window_image(window))
     writer.Write()
 
 
