@@ -67,6 +67,9 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
   AddStatistic<vtkIntArray>(fd, "Iterations", s.Iterations);
   AddStatistic<vtkIntArray>(fd, "RefinementPasses", s.RefinementPasses);
   AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
+  AddStatistic<vtkIntArray>(fd, "BudgetReached", static_cast<int>(s.BudgetReached));
+  AddStatistic<vtkTypeInt64Array>(fd, "LinksOverError", s.LinksOverError);
+  AddStatistic<vtkDoubleArray>(fd, "EpsilonReached", s.EpsilonReached);
   AddStatistic<vtkTypeInt64Array>(fd, "Elements", s.ElementsCreated);
   AddStatistic<vtkTypeInt64Array>(fd, "VolumeClusterElements", s.VolumeClusterElements);
   AddStatistic<vtkTypeInt64Array>(fd, "FaceClusterElements", s.FaceClusterElements);
@@ -300,6 +303,9 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->TransferMode = static_cast<int>(defaults.Mode);
   this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
   this->Seed = static_cast<int>(defaults.Seed);
+  this->MaximumElements = static_cast<vtkIdType>(defaults.MaximumElements);
+  this->MaximumLinks = static_cast<vtkIdType>(defaults.MaximumLinks);
+  this->TimeLimit = defaults.TimeLimitSeconds;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
 }
@@ -375,6 +381,9 @@ fcr::RadiositySettings vtkVectorRadiositySolve::Settings() const
   settings.Mode = this->TransferMode == SCALAR ? fcr::TransferMode::Scalar : fcr::TransferMode::Vector;
   settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
   settings.Seed = static_cast<std::uint64_t>(this->Seed);
+  settings.MaximumElements = static_cast<std::int64_t>(this->MaximumElements);
+  settings.MaximumLinks = static_cast<std::int64_t>(this->MaximumLinks);
+  settings.TimeLimitSeconds = this->TimeLimit;
   return settings;
 }
 
@@ -460,6 +469,20 @@ int vtkVectorRadiositySolve::RequestData(
     fcr::RadiosityStatistics s = solver.Statistics();
     s.SetupSeconds += raySceneSeconds;
     AddStatistics(s, output->GetFieldData());
+    if (s.BudgetReached != fcr::Budget::None)
+    {
+      const char* what = s.BudgetReached == fcr::Budget::Elements
+        ? "element budget (MaximumElements " 
+        : (s.BudgetReached == fcr::Budget::Links ? "link budget (MaximumLinks " : "time limit (TimeLimit ");
+      const double limit = s.BudgetReached == fcr::Budget::Elements ? static_cast<double>(this->MaximumElements)
+        : s.BudgetReached == fcr::Budget::Links                     ? static_cast<double>(this->MaximumLinks)
+                                                                    : this->TimeLimit;
+      vtkWarningMacro("The solve reached its " << what << limit << ") and stopped refining there: " << s.LinksOverError
+                                               << " of its " << s.Links << " links carry more error than Epsilon "
+                                               << this->Epsilon << " allows (the whole scene is refined to Epsilon "
+                                               << s.EpsilonReached << "). The result is complete and consistent, but "
+                                               << "coarser than asked; raise the budget for more detail.");
+    }
     AddSubFaceArrays(solver, output->GetFieldData());
     BuildElementsOutput(solver, mesh, elementsOutput);
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
@@ -489,4 +512,7 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TransferMode: " << this->GetTransferModeAsString() << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "MaximumElements: " << this->MaximumElements << "\n";
+  os << indent << "MaximumLinks: " << this->MaximumLinks << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
 }

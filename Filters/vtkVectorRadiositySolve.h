@@ -176,6 +176,28 @@ public:
   vtkGetMacro(Seed, int);
   ///@}
 
+  ///@{
+  /**
+   * Budgets instead of exhaustion, 0 for none (the default): the most transport elements, the
+   * most links, and the seconds the solve may take. When one would be exceeded the solver stops
+   * refining, keeps the links it has (some over their error bound), finishes the solution on the
+   * elements it has, and says so in a warning and in the statistics RadiositySolveBudgetReached
+   * (0 none, 1 elements, 2 links, 3 time), RadiositySolveLinksOverError and
+   * RadiositySolveEpsilonReached. Under any budget Epsilon falls in passes from 1e-2 by a factor
+   * 4 down to Epsilon, so that where refinement stops the whole scene is refined to the last
+   * finished step (EpsilonReached) rather than parts of it to Epsilon. The element and link
+   * budgets are never exceeded and keep the result deterministic; a time limit makes it depend
+   * on the machine's speed, never stops the first (coarsest) pass, and does not count the setup
+   * and post-processing (linear in the face count).
+   */
+  vtkSetClampMacro(MaximumElements, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumElements, vtkIdType);
+  vtkSetClampMacro(MaximumLinks, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(MaximumLinks, vtkIdType);
+  vtkSetClampMacro(TimeLimit, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(TimeLimit, double);
+  ///@}
+
   /**
    * Names of the arrays this filter adds.
    */
@@ -221,6 +243,9 @@ protected:
   int TransferMode;
   int NumberOfThreads;
   int Seed;
+  vtkIdType MaximumElements;
+  vtkIdType MaximumLinks;
+  double TimeLimit;
 
 private:
   vtkVectorRadiositySolve(const vtkVectorRadiositySolve&) = delete;

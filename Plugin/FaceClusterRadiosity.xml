@@ -236,10 +236,39 @@
           another seed shows how much the result depends on the sampling.
         </Documentation>
       </IntVectorProperty>
+      <IdTypeVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Budget: the most transport elements the solve may create, 0 for no limit. With any budget, Epsilon
+          falls in passes from 1e-2 (a factor 4 each) down to Epsilon; when the budget is reached refinement
+          stops, the solution is finished on the elements there are, and a warning and the statistics
+          (RadiositySolveBudgetReached, LinksOverError, EpsilonReached) say how far it got. Never exceeded;
+          the result stays deterministic.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="MaximumLinks" command="SetMaximumLinks" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Budget: the most links the solution may hold, 0 for no limit (see Maximum Elements). Never exceeded;
+          the result stays deterministic.
+        </Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Budget: seconds of refinement, 0 for no limit (see Maximum Elements). The first, coarsest pass always
+          finishes, and the setup and post-processing come on top. The result then depends on the machine's speed.
+        </Documentation>
+      </DoubleVectorProperty>
       <PropertyGroup label="Materials">
         <Property name="ReflectanceArray"/>
         <Property name="EmissionArray"/>
         <Property name="TwoSided"/>
+      </PropertyGroup>
+      <PropertyGroup label="Budgets">
+        <Property name="MaximumElements"/>
+        <Property name="MaximumLinks"/>
+        <Property name="TimeLimit"/>
       </PropertyGroup>
       <PropertyGroup label="Accuracy">
         <Property name="Epsilon"/>

@@ -41,6 +41,25 @@ struct RadiositySettings
   unsigned ThreadCount = 0;
   /// Seeds the sample patterns; the same seed gives the same result bit for bit.
   std::uint64_t Seed = 1999;
+
+  /// Budgets, 0 for none. With any of them, refinement runs in passes of falling Epsilon (from
+  /// 1e-2, a factor 4 per pass, down to Epsilon); when a budget would be exceeded the solver
+  /// stops refining: links over the error bound are kept as they are, and the solution is
+  /// finished on the elements it has. The element and link budgets are never exceeded and keep
+  /// the result deterministic; the time limit is checked at every link decision after the first
+  /// (coarsest) pass, which always finishes, and makes the result depend on the machine.
+  std::int64_t MaximumElements = 0;
+  std::int64_t MaximumLinks = 0;
+  double TimeLimitSeconds = 0.0;
+};
+
+/// Which budget stopped the refinement (RadiosityStatistics::BudgetReached).
+enum class Budget : int
+{
+  None = 0,
+  Elements = 1,
+  Links = 2,
+  Time = 3
 };
 
 /// Counters and timings of one solve.
@@ -50,6 +69,14 @@ struct RadiosityStatistics
   int RefinementPasses = 0;  ///< times the links were re-examined
   bool Converged = false;
   bool Aborted = false;
+  /// The first budget that stopped a split (the solution is then coarser than Epsilon asks).
+  Budget BudgetReached = Budget::None;
+  /// Links of the final solution kept over their error bound because of a budget.
+  std::int64_t LinksOverError = 0;
+  /// The smallest Epsilon to which a whole refinement pass finished within the budgets (under a
+  /// budget, Epsilon falls from 1e-2 by a factor 4 per pass); Epsilon itself without budgets,
+  /// 0 when not even the first pass fit.
+  double EpsilonReached = 0.0;
 
   std::int64_t ElementsCreated = 0; ///< all transport elements, by kind below
   std::int64_t VolumeClusterElements = 0;

@@ -15,6 +15,9 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
+/// Under a budget, refinement starts at this Epsilon and divides it by 4 every pass.
+constexpr double CoarsestBudgetedEpsilon = 1e-2;
+
 double SecondsSince(Clock::time_point start)
 {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -75,6 +78,31 @@ void RadiositySolver::OpenWithEstimate(Index e)
   }
 }
 
+bool RadiositySolver::WithinBudget(Index e, std::int64_t links)
+{
+  const RadiositySettings& s = this->Settings;
+  if (this->Stats.BudgetReached != Budget::None)
+  {
+    return false; // once stopped, stopped: every later decision sees the same solver
+  }
+  const TransportElement& element = (*this->Hierarchy)[e];
+  const int opened = element.ChildCount > 0 ? 0 : (element.IsCluster() ? 2 : 4);
+  if (s.MaximumElements > 0 && this->Hierarchy->Count() + opened > s.MaximumElements)
+  {
+    this->Stats.BudgetReached = Budget::Elements;
+  }
+  else if (s.MaximumLinks > 0 && this->CommittedLinks + links > s.MaximumLinks)
+  {
+    this->Stats.BudgetReached = Budget::Links;
+  }
+  else if (s.TimeLimitSeconds > 0.0 && this->Stats.RefinementPasses > 0 &&
+    SecondsSince(this->SolveStart) > s.TimeLimitSeconds)
+  {
+    this->Stats.BudgetReached = Budget::Time;
+  }
+  return this->Stats.BudgetReached == Budget::None;
+}
+
 bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
 {
   TransportElements& elements = *this->Hierarchy;
@@ -88,7 +116,16 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
   }
   // Split the larger element; where it may not be split, the other.
   const bool receiverFirst = elements[receiver].Area >= elements[link.Source].Area;
-  if (splitReceiver && (!splitSource || receiverFirst))
+  const Index opened = splitReceiver && (!splitSource || receiverFirst) ? receiver : link.Source;
+  const int children = elements[opened].ChildCount > 0 ? elements[opened].ChildCount : (elements[opened].IsCluster() ? 2 : 4);
+  if (!this->WithinBudget(opened, children - 1))
+  {
+    elements[receiver].Links.push_back(link);
+    ++this->Stats.LinksOverError;
+    return false;
+  }
+  this->CommittedLinks += children - 1; // this link becomes one per child
+  if (opened == receiver)
   {
     this->OpenWithEstimate(receiver);
     const TransportElement& r = elements[receiver];
@@ -120,6 +157,14 @@ bool RadiositySolver::DecideSelf(Index e, std::vector<Pending>& next)
   }
   // Refining a self link links every pair of children, and each child cluster to itself;
   // a face is flat and sends nothing to itself.
+  const int children = elements[e].ChildCount > 0 ? elements[e].ChildCount : (elements[e].IsCluster() ? 2 : 4);
+  if (!this->WithinBudget(e, children * children))
+  {
+    elements[e].SelfLinkOpen = elements[e].SelfErrorFactor > 0.0f;
+    ++this->Stats.LinksOverError;
+    return false;
+  }
+  this->CommittedLinks += children * children;
   elements[e].SelfLinkOpen = false;
   this->OpenWithEstimate(e);
   const TransportElement& element = elements[e];
@@ -143,6 +188,12 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   std::int64_t splits = 0;
   std::vector<Pending> next;
   const Index existing = elements.Count();
+  this->Stats.LinksOverError = 0; // counted afresh: this pass decides the solution's links
+  this->CommittedLinks = 0;
+  for (Index e = 0; e < existing; ++e)
+  {
+    this->CommittedLinks += static_cast<std::int64_t>(elements[e].Links.size());
+  }
   for (Index e = 0; e < existing; ++e)
   {
     std::vector<TransportLink> links = std::move(elements[e].Links);
@@ -202,6 +253,10 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
         if (!estimates[i].Empty)
         {
           splits += this->Decide(p.Receiver, estimates[i].Link, next);
+        }
+        else
+        {
+          --this->CommittedLinks;
         }
       }
     }
@@ -436,6 +491,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     return true;
   }
   auto start = Clock::now();
+  this->SolveStart = start;
   double totalArea = 0.0, emitted = 0.0;
   for (Index f = 0; f < k; ++f)
   {
@@ -480,11 +536,24 @@ bool RadiositySolver::Solve(const Progress& progress)
 
   // One gather per refinement pass: a link accepted while its source was still dark must be
   // re-examined as soon as light reaches the source, before it carries much of it.
+  // Under a budget, Epsilon falls in steps from a coarse start, so that wherever the budget
+  // stops refinement the whole scene has been refined to the last step (not the first-come
+  // parts of it to the final Epsilon).
+  const RadiositySettings& settings = this->Settings;
+  const bool budgeted = settings.MaximumElements > 0 || settings.MaximumLinks > 0 || settings.TimeLimitSeconds > 0.0;
+  double epsilon = budgeted ? std::max(settings.Epsilon, 4.0 * CoarsestBudgetedEpsilon) : settings.Epsilon;
   double total = elements[TransportElements::Root].ScalarPower.sum();
   while (this->Stats.EmittedPower > 0.0 && this->Stats.Iterations < this->Settings.MaximumIterations)
   {
+    const bool stepped = epsilon > settings.Epsilon;
+    epsilon = std::max(settings.Epsilon, epsilon / (stepped ? 4.0 : 1.0));
+    this->Threshold = epsilon * this->Stats.EmittedPower;
     start = Clock::now();
     const std::int64_t splits = this->Refine(refineProgress);
+    if (this->Stats.BudgetReached == Budget::None)
+    {
+      this->Stats.EpsilonReached = epsilon;
+    }
     this->Stats.RefineSeconds += SecondsSince(start);
     ++this->Stats.RefinementPasses;
     if (this->Stats.Aborted)
@@ -509,7 +578,8 @@ bool RadiositySolver::Solve(const Progress& progress)
       this->Stats.Aborted = true;
       return false;
     }
-    if (splits == 0 && change < this->Settings.ConvergenceTolerance)
+    const bool finalEpsilon = epsilon <= settings.Epsilon || this->Stats.BudgetReached != Budget::None;
+    if (splits == 0 && change < this->Settings.ConvergenceTolerance && finalEpsilon)
     {
       this->Stats.Converged = true;
       break;

@@ -19,6 +19,7 @@
 #include "TransportElements.h"
 
 #include <array>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -75,6 +76,9 @@ private:
   bool Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next);
   bool DecideSelf(Index element, std::vector<Pending>& next);
   void OpenWithEstimate(Index e);
+  /// Whether opening element e (if it is not open yet) and adding `links` more links stays
+  /// within the budgets; records the first budget that says no.
+  bool WithinBudget(Index e, std::int64_t links);
   void Gather();
   void PushPull(Index e, const DirectionalIrradiance& above);
   void PostProcess();
@@ -88,6 +92,9 @@ private:
   std::unique_ptr<LinkEstimator> Estimator;
   RadiosityStatistics Stats;
   double Threshold = 0.0; ///< eps times the emitted power
+  /// Links in the elements plus links waiting to be estimated (for the link budget).
+  std::int64_t CommittedLinks = 0;
+  std::chrono::steady_clock::time_point SolveStart;
 };
 
 } // namespace fcr

@@ -411,3 +411,83 @@ TEST(RadiositySolver, ProgressRisesToOneAndAbortStops)
   EXPECT_TRUE(aborted.Statistics().Aborted);
   EXPECT_TRUE(aborted.Radiosity.empty());
 }
+
+TEST(RadiositySolver, BudgetsStopRefinementAndKeepAConsistentSolution)
+{
+  SolvedScene scene = Room(6);
+  const RadiositySettings unlimited = WithEpsilon(3e-5);
+  const RadiosityStatistics free = scene.Solve(unlimited).Statistics();
+  const LargeVector<Vector3> freeRadiosity = scene.Solver->Radiosity;
+  EXPECT_EQ(free.BudgetReached, Budget::None);
+  EXPECT_EQ(free.LinksOverError, 0);
+  EXPECT_EQ(free.EpsilonReached, unlimited.Epsilon);
+
+  for (const Budget budget : { Budget::Elements, Budget::Links })
+  {
+    RadiositySettings settings = unlimited;
+    (budget == Budget::Elements ? settings.MaximumElements : settings.MaximumLinks) =
+      (budget == Budget::Elements ? free.ElementsCreated : free.Links) / 4;
+    const RadiositySolver& solver = scene.Solve(settings);
+    const RadiosityStatistics& s = solver.Statistics();
+    std::printf("[ measured ] budget %s: %lld elements (unlimited %lld), %lld links (unlimited %lld), %lld over "
+                "their error bound, Epsilon reached %.3g, energy residual %.4f (unlimited %.4f)\n",
+      budget == Budget::Elements ? "elements" : "links", (long long)s.ElementsCreated, (long long)free.ElementsCreated,
+      (long long)s.Links, (long long)free.Links, (long long)s.LinksOverError, s.EpsilonReached, s.EnergyResidual,
+      free.EnergyResidual);
+    EXPECT_GT(s.EpsilonReached, unlimited.Epsilon);
+    EXPECT_LE(s.EpsilonReached, 1e-2);
+    EXPECT_EQ(s.BudgetReached, budget);
+    EXPECT_GT(s.LinksOverError, 0);
+    if (budget == Budget::Elements)
+    {
+      EXPECT_LE(s.ElementsCreated, settings.MaximumElements);
+    }
+    else
+    {
+      EXPECT_LE(s.Links, settings.MaximumLinks);
+    }
+    // Finished, not cut off: converged, every face lit, energy still balanced to about 1% (the
+    // whole scene refined to the last Epsilon step), and the mean radiosity close to the
+    // unlimited solve's.
+    EXPECT_TRUE(s.Converged);
+    EXPECT_LT(s.EnergyResidual, 0.03);
+    double mean = 0.0, freeMean = 0.0;
+    for (std::size_t f = 0; f < freeRadiosity.size(); ++f)
+    {
+      ASSERT_TRUE(solver.Radiosity[f].allFinite());
+      ASSERT_GE(solver.Radiosity[f].minCoeff(), 0.0);
+      mean += solver.Radiosity[f].mean();
+      freeMean += freeRadiosity[f].mean();
+    }
+    EXPECT_NEAR(mean / freeMean, 1.0, 0.03);
+  }
+
+  // The element budget is deterministic: the same at one and two threads.
+  RadiositySettings settings = unlimited;
+  settings.MaximumElements = free.ElementsCreated / 4;
+  settings.ThreadCount = 1;
+  const LargeVector<Vector3> one = scene.Solve(settings).Radiosity;
+  settings.ThreadCount = 2;
+  const LargeVector<Vector3> two = scene.Solve(settings).Radiosity;
+  for (std::size_t f = 0; f < one.size(); ++f)
+  {
+    ASSERT_EQ(one[f], two[f]) << "face " << f;
+  }
+}
+
+TEST(RadiositySolver, ATimeLimitStopsRefinementAndStillFinishes)
+{
+  SolvedScene scene = Room(6);
+  RadiositySettings settings = WithEpsilon(1e-6);
+  settings.TimeLimitSeconds = 1e-6; // over before the first split
+  const RadiositySolver& solver = scene.Solve(settings);
+  const RadiosityStatistics& s = solver.Statistics();
+  EXPECT_EQ(s.BudgetReached, Budget::Time);
+  EXPECT_TRUE(s.Converged);
+  EXPECT_GT(s.LinksOverError, 0);
+  EXPECT_GT(s.AbsorbedPower, 0.0);
+  for (const Vector3& b : solver.Radiosity)
+  {
+    ASSERT_TRUE(b.allFinite());
+  }
+}

@@ -20,7 +20,7 @@ import pipelines
 from pipelines import solve, statistic, with_hierarchy
 
 STATISTICS = [
-    "Iterations", "RefinementPasses", "Converged", "Elements", "VolumeClusterElements",
+    "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
     "SelfLinks", "RaysCast", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
@@ -288,6 +288,24 @@ class SolverPipeline(unittest.TestCase):
         self.assertEqual(f.GetTransferMode(), 1)
         f.SetTransferModeToVector()
         self.assertEqual(f.GetTransferMode(), 0)
+
+    def test_budgets_warn_and_still_solve(self):
+        free = pipelines.statistic(self.out, "Elements")
+        self.assertEqual(pipelines.statistic(self.out, "BudgetReached"), 0)
+        for budget, limit, code in (("MaximumElements", free // 3, 1), ("MaximumLinks", 2000, 2)):
+            solver, messages = solve(self.sphere, **{budget: limit})
+            out = solver.GetOutput()
+            self.assertEqual(pipelines.statistic(out, "BudgetReached"), code, budget)
+            self.assertEqual(len(messages.warnings), 1, messages.warnings)
+            self.assertIn(budget, messages.warnings[0])
+            self.assertIn("coarser than asked", messages.warnings[0])
+            counted = "Elements" if code == 1 else "Links"
+            self.assertLessEqual(pipelines.statistic(out, counted), limit)
+            self.assertGreater(pipelines.statistic(out, "EpsilonReached"), 1e-4)
+            # Inside the sphere the closed form holds at any level of detail.
+            self.assertMeanNear(out, EXACT)
+        self.assertEqual(vtkVectorRadiositySolve().GetMaximumElements(), 0)
+        self.assertEqual(vtkVectorRadiositySolve().GetTimeLimit(), 0.0)
 
     def test_pipeline_from_the_hierarchy_filter(self):
         hierarchy = vtkFaceClusterHierarchy()

@@ -105,6 +105,9 @@ def _solve(args):
     solver.SetTransferMode(vtkVectorRadiositySolve.SCALAR if args.transfer == "scalar" else vtkVectorRadiositySolve.VECTOR)
     solver.SetNumberOfThreads(args.threads)
     solver.SetSeed(args.seed)
+    solver.SetMaximumElements(args.max_elements)
+    solver.SetMaximumLinks(args.max_links)
+    solver.SetTimeLimit(args.time_limit)
     seconds = _update(solver, "Radiosity solve", args.quiet)
     if seconds is None:
         return 1
@@ -299,6 +302,12 @@ def build_parser():
                        help="threads, 0 for one per core (default); the result does not depend on it")
     solve.add_argument("--seed", type=int, default=solver_defaults.GetSeed(),
                        help=f"seed of the sample patterns (default {solver_defaults.GetSeed()})")
+    solve.add_argument("--max-elements", type=int, default=0,
+                       help="budget: at most this many transport elements (0: no limit); refinement stops there "
+                            "with a warning, and the solution is finished on what there is")
+    solve.add_argument("--max-links", type=int, default=0, help="budget: at most this many links (0: no limit)")
+    solve.add_argument("--time-limit", type=float, default=0.0,
+                       help="budget: seconds of refinement (0: no limit; the first, coarsest pass always finishes)")
     _add_hierarchy_options(solve, hierarchy_defaults)
     solve.set_defaults(run=_solve)
     return parser
