@@ -14,6 +14,7 @@ add_executable(fcrCoreTests
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
   Core/TestRefinedVertexRadiosity.cxx
+  Core/TestSolverStability.cxx
   Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)

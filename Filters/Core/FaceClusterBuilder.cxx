@@ -39,6 +39,16 @@ struct HeapEntry
   std::int32_t A;
   std::int32_t B;
 };
+/// A merge cost kept to 30 significant bits. Equal merges of a regular mesh then tie exactly and
+/// are ordered by id, whatever rounding the mesh's units (metres or millimetres) brought into
+/// their moments; without it the clustering, and so the solution, changed with the unit.
+inline double RoundedCost(double cost)
+{
+  int exponent = 0;
+  const double mantissa = std::frexp(cost, &exponent);
+  return std::ldexp(std::nearbyint(std::ldexp(mantissa, 30)), exponent - 30);
+}
+
 inline bool Before(const HeapEntry& x, const HeapEntry& y)
 {
   if (x.Cost != y.Cost)
@@ -218,6 +228,12 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     throw;
   }
   momentsWorker.join();
+  // Shared edge lengths in the moments' unit box too: the shape terms compare them with areas,
+  // and in the mesh's own units the clustering would change with them.
+  for (DualEdge& e : graph.Edges)
+  {
+    e.Length *= scale;
+  }
   report.Graph = graph.Stats;
   report.Roots = CountComponents(k, graph.Edges);
   report.DualGraphSeconds = SecondsSince(start);
@@ -262,7 +278,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   auto price = [this, &moments, modelArea](Index slotX, Index slotY, double shared) {
     const ClusterMoments merged = ClusterMoments::Merge(moments[slotX], moments[slotY], shared);
     const PlaneFit fit = merged.FitPlane(false); // the terms need the normal, not the in-plane axes
-    return this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea });
+    return RoundedCost(this->Cost.Evaluate(MergeCandidate{ moments[slotX], moments[slotY], merged, fit, modelArea }));
   };
 
   // Every dual edge is priced once, in parallel, for both of its faces' lists.

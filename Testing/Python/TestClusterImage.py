@@ -15,9 +15,8 @@ from images import image_error
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
 # vtkTesting's error (vtkImageDifference summed over the image, after its small-shift search) is
-# 0 for identical renderings. Measured here against the 60-cluster baseline (colours from a
-# greedy colouring of the cluster adjacency, so similar cuts can share many colours): the
-# 61-cut scores 1308, the 59-cut 73, the 40-cut 33. VTK's own default threshold, 10, tolerates
+# 0 for identical renderings. Measured here against the 60-cluster baseline: the 61-cut scores
+# 2105, the 59-cut 3141, the 40-cut 4215. VTK's own default threshold, 10, tolerates
 # rasterisation noise and rejects these changes of the clustering.
 THRESHOLD = 10.0
 
