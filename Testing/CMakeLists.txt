@@ -23,7 +23,7 @@ set(fcr_python_env
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
-    TestCommandLine
+    TestCommandLine TestMeshFiles
     TestClusterImage)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"

@@ -33,7 +33,8 @@ class CommandLine(unittest.TestCase):
         self.assertEqual(result.returncode, 0)
         for option in ("--elements", "--reflectance", "--emission", "--epsilon", "--samples", "--two-sided",
                        "--transfer", "--threads", "--seed", "--max-iterations", "--clusters", "--png",
-                       "--elements-png", "--camera", "--exposure", "--points", "--feature-angle"):
+                       "--elements-png", "--camera", "--exposure", "--points", "--feature-angle", "--ply", "--glb",
+                       "--default-reflectance"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):
@@ -145,6 +146,68 @@ class SolveCommand(unittest.TestCase):
             self.assertNotIn("Traceback", result.stderr)
             self.assertFalse(os.path.exists(output))
 
+    def test_obj_with_mtl_lights_a_closed_room(self):
+        import numpy
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        with tempfile.TemporaryDirectory() as tmp:
+            # Every wall emits 1 and reflects (0.5, 0.25, 0) under two names: B = e / (1 - rho) = (2, 4/3, 1).
+            meshes.write_text(os.path.join(tmp, "room.mtl"), "newmtl paint\nKd 0.5 0.25 0\nKe 1 1 1\n"
+                              "newmtl same_paint\nKd 0.5 0.25 0\nKe 1 1 1\n")
+            room = meshes.cube_room_obj(os.path.join(tmp, "room.obj"), 4, lambda side: ("paint", "same_paint")[side % 2])
+            output = os.path.join(tmp, "room.ply")
+            result = fcr("solve", room, "-o", output, "-q", "--ply", os.path.join(tmp, "again.ply"))
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("materials: Reflectance from the diffuse colour Kd of 2 materials in room.mtl", result.stdout)
+            self.assertIn("materials: Emission from the emission Ke of 2 materials (paint, same_paint: 96 of 96 faces "
+                          "emit)", result.stdout)
+            self.assertIn(f"192 faces", result.stdout)  # the quads, triangulated
+            self.assertIn("vertex radiosity:", result.stdout)  # .ply turns --points on
+            from vtkmodules.vtkIOPLY import vtkPLYReader
+
+            for path in (output, os.path.join(tmp, "again.ply")):
+                reader = vtkPLYReader()
+                reader.SetFileName(path)
+                reader.Update()
+                colours = vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("RGB")).astype(float)
+                self.assertEqual(reader.GetOutput().GetNumberOfCells(), 192)
+                # Uniform light: every vertex the same colour, red brightest, blue darkest.
+                self.assertLess(numpy.ptp(colours, axis=0).max(), 3)
+                self.assertTrue(colours[0, 0] > colours[0, 1] > colours[0, 2], colours[0])
+            lit = os.path.join(tmp, "room.vtp")
+            result = fcr("solve", room, "-o", lit, "-q")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            radiosity = vtk_to_numpy(meshes.read_vtp(lit).GetCellData().GetArray("Radiosity"))
+            numpy.testing.assert_allclose(radiosity.mean(axis=0), (2.0, 4.0 / 3.0, 1.0), rtol=0.01)
+            numpy.testing.assert_allclose(radiosity, numpy.broadcast_to((2.0, 4.0 / 3.0, 1.0), radiosity.shape),
+                                          rtol=0.03)
+
+    def test_files_without_materials_say_how_to_add_them(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            stl = meshes.write_stl(meshes.inward_sphere(12), os.path.join(tmp, "sphere.stl"))
+            result = fcr("solve", stl, "-o", os.path.join(tmp, "o.vtp"), "-q")
+            self.assertEqual(result.returncode, 1)
+            for text in ("no cell array 'Reflectance'", "no cell array 'Emission'", "save the mesh as .vtp or .vtk",
+                         ".mtl giving Kd and, for the lights, Ke", "--default-reflectance R"):
+                self.assertIn(text, result.stderr)
+            result = fcr("solve", stl, "-o", os.path.join(tmp, "o.vtp"), "-q", "--default-reflectance", "0.5")
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("materials: Reflectance 0.5 (grey, --default-reflectance) for 120 of 120 faces", result.stdout)
+            self.assertIn("has no cell array 'Emission'", result.stderr)
+            self.assertNotIn("--default-reflectance R", result.stderr)
+            result = fcr("solve", stl, "-o", os.path.join(tmp, "o.vtp"), "-q", "--default-reflectance", "1")
+            self.assertEqual(result.returncode, 2)
+            self.assertIn("expected a reflectance in [0, 1), not '1'", result.stderr)
+            meshes.write_text(os.path.join(tmp, "room.mtl"), "newmtl wall\nKd 0.5 0.5 0.5\n")
+            room = meshes.cube_room_obj(os.path.join(tmp, "room.obj"), 1, lambda side: "wall")
+            result = fcr("solve", room, "-o", os.path.join(tmp, "o.vtp"), "-q")
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("no cell array 'Emission'", result.stderr)
+            self.assertIn("the lights an emission 'Ke r g b'", result.stderr)
+            result = fcr("solve", room, "-o", os.path.join(tmp, "o.gltf"), "-q")
+            self.assertEqual(result.returncode, 2)
+            self.assertIn("cannot write '.gltf'", result.stderr)
+
     def test_bad_reflectance_is_an_error_exit(self):
         with tempfile.TemporaryDirectory() as tmp:
             mesh = meshes.lit_sphere(30)
@@ -170,6 +233,45 @@ def read_png(path):
     columns, rows, _ = image.GetDimensions()
     pixels = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(rows, columns, -1)
     return pixels[::-1, :, :3]
+
+
+class WholeJob(unittest.TestCase):
+    def test_one_command_writes_vtp_ply_glb_and_png(self):
+        import numpy
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from vtkmodules.vtkIOGeometry import vtkGLTFReader
+        from vtkmodules.vtkIOPLY import vtkPLYReader
+
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "box")
+            result = fcr("solve", CORNELL_BOX, "-o", out)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            summary = result.stdout.splitlines()[0]
+            for text in ("9470 faces", "hierarchy", "solve", "elements", "links", "energy residual",
+                         f"-> {out}.vtp, {out}.ply, {out}.glb"):
+                self.assertIn(text, summary)
+            self.assertIn(f"-> {out}.png", result.stdout)
+            self.assertIn("Radiosity solve: 100%", result.stderr)
+            points = meshes.read_vtp(out + ".vtp")
+            self.assertEqual((points.GetNumberOfPoints(), points.GetNumberOfCells()), (5230, 9470))
+            colours = vtk_to_numpy(points.GetPointData().GetArray("RadiosityColor"))
+            self.assertIsNotNone(points.GetCellData().GetArray("Radiosity"))
+            reader = vtkPLYReader()
+            reader.SetFileName(out + ".ply")
+            reader.Update()
+            self.assertEqual((reader.GetOutput().GetNumberOfPoints(), reader.GetOutput().GetNumberOfCells()), (5230, 9470))
+            numpy.testing.assert_array_equal(vtk_to_numpy(reader.GetOutput().GetPointData().GetArray("RGB")), colours)
+            reader = vtkGLTFReader()
+            reader.SetFileName(out + ".glb")
+            reader.Update()
+            blocks = reader.GetOutput().NewIterator()
+            blocks.InitTraversal()
+            glb = blocks.GetCurrentDataObject()
+            self.assertEqual((glb.GetNumberOfPoints(), glb.GetNumberOfCells()), (5230, 9470))
+            self.assertEqual(glb.GetPointData().GetArray("COLOR_0").GetNumberOfTuples(), 5230)
+            image = read_png(out + ".png").astype(float)
+            red = image[300:500, 40:140].reshape(-1, 3).mean(axis=0)
+            self.assertGreater(red[0], 2 * red[1], red)
 
 
 class SolvePictures(unittest.TestCase):

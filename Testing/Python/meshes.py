@@ -127,13 +127,7 @@ def cell_areas(mesh):
     return vtk_to_numpy(sizes.GetOutput().GetCellData().GetArray("Area"))
 
 
-def write_vtp(mesh, path):
-    """Writes `mesh` as inline binary .vtp (appended data does not read back on Debian 12, see
-    PLATFORM.md); returns the path."""
-    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
-
-    writer = vtkXMLPolyDataWriter()
-    writer.SetDataModeToBinary()
+def _write(writer, mesh, path):
     writer.SetFileName(path)
     writer.SetInputData(mesh)
     if writer.Write() != 1:
@@ -141,8 +135,57 @@ def write_vtp(mesh, path):
     return path
 
 
+def write_vtp(mesh, path):
+    """Writes `mesh` as inline binary .vtp (appended data does not read back on Debian 12, see
+    PLATFORM.md); returns the path."""
+    from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+
+    writer = vtkXMLPolyDataWriter()
+    writer.SetDataModeToBinary()
+    return _write(writer, mesh, path)
+
+
+def write_stl(mesh, path):
+    """Writes `mesh` as binary .stl (geometry only); returns the path."""
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter
+
+    writer = vtkSTLWriter()
+    writer.SetFileTypeToBinary()
+    return _write(writer, mesh, path)
+
+
 def read_vtp(path):
     reader = vtkXMLPolyDataReader()
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
+
+
+def write_text(path, text):
+    with open(path, "w") as stream:
+        stream.write(text)
+    return path
+
+
+def cube_room_obj(path, n, material_of_side, mtllib="room.mtl"):
+    """Writes the inside of the unit cube as an .obj: n x n quads per side, facing into the cube,
+    side k (0..5: -x, +x, -y, +y, -z, +z) under `usemtl material_of_side(k)`. Returns the path."""
+    lines, vertices = [f"mtllib {mtllib}"], 0
+    for side in range(6):
+        axis, high = side // 2, side % 2
+        u, v = (axis + 1) % 3, (axis + 2) % 3  # cyclic: u x v points along +axis
+        lines.append(f"usemtl {material_of_side(side)}")
+        for j in range(n):
+            for i in range(n):
+                corners = []
+                for du, dv in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                    point = [0.0, 0.0, 0.0]
+                    point[axis], point[u], point[v] = float(high), (i + du) / n, (j + dv) / n
+                    corners.append(point)
+                # Counter-clockwise about +axis: facing +axis, inward on the low side; reversed on the high.
+                if high:
+                    corners.reverse()
+                lines += [f"v {x:g} {y:g} {z:g}" for x, y, z in corners]
+                lines.append("f " + " ".join(str(vertices + k + 1) for k in range(4)))
+                vertices += 4
+    return write_text(path, "\n".join(lines) + "\n")

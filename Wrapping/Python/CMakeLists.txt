@@ -4,6 +4,8 @@ set(fcr_python_files
   fcr/__main__.py
   fcr/cli.py
   fcr/files.py
+  fcr/gltf.py
+  fcr/materials.py
   fcr/messages.py
   fcr/progress.py
   fcr/rendering.py)

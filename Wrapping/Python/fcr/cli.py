@@ -1,11 +1,13 @@
-"""The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]`` and
-``python3 -m fcr solve MESH -o OUT.vtp [--points] [--png OUT.png] [--elements-png OUT.png]``."""
+"""The command line: ``python3 -m fcr hierarchy MESH -o OUT.vtp [--png OUT.png]``,
+``python3 -m fcr solve MESH -o OUT.vtp [--points] [--png OUT.png] [--elements-png OUT.png]`` and the
+whole job ``python3 -m fcr solve MESH -o OUT`` (OUT.vtp, OUT.ply, OUT.glb and OUT.png)."""
 import argparse
 import math
+import os
 import sys
 import time
 
-from . import files
+from . import files, materials
 from .messages import MessageCollector
 from .progress import ProgressBar
 
@@ -68,22 +70,67 @@ def _hierarchy(args):
 
 
 def _missing_materials(mesh, args):
-    """The sentence saying which material arrays the mesh lacks, or None."""
+    """The sentence saying which material arrays the mesh lacks and how to add them, or None."""
     cells = mesh.GetCellData()
+    lacks = [name for name in (args.reflectance, args.emission) if cells.GetArray(name) is None]
+    if not lacks:
+        return None
     missing = [f"no cell array '{name}' ({what})" for name, what in (
         (args.reflectance, "per-face reflectance, 3 components in [0, 1) or 1 for grey"),
         (args.emission, "per-face emission, W per unit area, 3 components or 1"))
-        if cells.GetArray(name) is None]
-    if not missing:
-        return None
-    return (f"{args.mesh} has {' and '.join(missing)}; the solver needs both. Add them to the mesh, or name "
-            f"other cell arrays with --reflectance and --emission (a library of scenes with materials is to come)")
+        if name in lacks]
+    how = []
+    if args.mesh.lower().endswith(".obj"):
+        how.append("in the .obj's .mtl, give each material a diffuse colour 'Kd r g b' and the lights an emission "
+                   "'Ke r g b' (the .obj names it with mtllib and its faces with usemtl)")
+    else:
+        how.append("save the mesh as .vtp or .vtk with those cell arrays (e.g. ParaView's Calculator on cell data), "
+                   "or as .obj with a .mtl giving Kd and, for the lights, Ke")
+    if args.reflectance in lacks:
+        how.append("--default-reflectance R gives every face the grey reflectance R")
+    return (f"{args.mesh} has {' and '.join(missing)}; the solver needs both. To add them: {'; '.join(how)}. "
+            f"Cell arrays of other names: --reflectance and --emission")
+
+
+def _outputs(args):
+    """The files the solved mesh goes to: -o OUT.ext alone, -o OUT without an extension for the
+    whole set OUT.vtp, OUT.ply, OUT.glb (and OUT.png, unless --png names another), plus --ply and
+    --glb. Vertex colours (.ply, .glb) need vtkRadiosityToPoints: they turn --points on."""
+    stem, extension = os.path.splitext(args.output)
+    if extension:
+        outputs = [args.output]
+    else:
+        outputs = [stem + ".vtp", stem + ".ply", stem + ".glb"]
+        if args.png is None:
+            args.png = stem + ".png"
+            args.png_optional = True
+    outputs += [path for path in (args.ply, args.glb) if path]
+    for path in outputs:
+        if os.path.splitext(path)[1].lower() not in files.WRITABLE:
+            raise files.MeshFileError(f"{path}: cannot write {os.path.splitext(path)[1]!r}; writable are "
+                                      f"{', '.join(files.WRITABLE)}, or give -o a name without extension for all")
+    if any(os.path.splitext(path)[1].lower() in (".ply", ".glb") for path in outputs):
+        args.points = True
+    return outputs
 
 
 def _solve(args):
     from . import vtkVectorRadiositySolve
 
+    args.png_optional = False
+    outputs = _outputs(args)
+    if args.png_optional and not os.environ.get("DISPLAY"):
+        print(f"note: no X server (DISPLAY is not set), so no picture {args.png}; run under xvfb-run -a for it",
+              file=sys.stderr)
+        args.png = None
     mesh = files.read_mesh(args.mesh)
+    try:
+        notes = materials.add_materials(mesh, args.mesh, args.reflectance, args.emission, args.default_reflectance)
+    except materials.MaterialError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 1
+    for note in notes:
+        print(f"materials: {note}")
     problem = _missing_materials(mesh, args)
     if problem:
         print(f"error: {problem}", file=sys.stderr)
@@ -117,7 +164,8 @@ def _solve(args):
         points = _points(args, solver)
         if points is None:
             return 1
-    files.write_mesh(points if points is not None else output, args.output)
+    for path in outputs:
+        files.write_mesh(points if points is not None else output, path)
     if args.elements:
         files.write_mesh(solver.GetOutputDataObject(1), args.elements)
 
@@ -130,13 +178,13 @@ def _solve(args):
     converged = "" if stat("Converged") else " (not converged)"
     print(f"{args.mesh}: {output.GetNumberOfCells()} faces, hierarchy {hierarchy_seconds:.2f} s, solve {seconds:.2f} s "
           f"({phases} s); {stat('Elements')} elements ({stat('LeafElements')} leaves), {stat('Links')} links, "
-          f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {args.output}")
+          f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {', '.join(outputs)}")
     if args.elements:
         print(f"transport elements -> {args.elements}")
     if points is not None:
         exposure = points.GetFieldData().GetArray("RadiosityToPointsExposure").GetValue(0)
         print(f"vertex radiosity: {points.GetNumberOfPoints()} points (from {output.GetNumberOfPoints()}), "
-              f"{args.points_seconds:.2f} s, RadiosityColor at exposure {exposure:.4g} -> {args.output}")
+              f"{args.points_seconds:.2f} s, RadiosityColor at exposure {exposure:.4g} -> {', '.join(outputs)}")
     if args.png or args.elements_png:
         _solve_pictures(args, output, solver.GetOutputDataObject(1), points)
     return 0
@@ -179,6 +227,16 @@ def _positive_number(text):
         value = math.nan
     if not (math.isfinite(value) and value > 0.0):
         raise argparse.ArgumentTypeError(f"expected a positive number, not {text!r}")
+    return value
+
+
+def _reflectance(text):
+    try:
+        value = float(text)
+    except ValueError:
+        value = math.nan
+    if not 0.0 <= value < 1.0:
+        raise argparse.ArgumentTypeError(f"expected a reflectance in [0, 1), not {text!r}")
     return value
 
 
@@ -248,8 +306,15 @@ def build_parser():
                     "radiosity, and writes the mesh with the cell arrays Radiosity and Irradiance "
                     "and the solve's statistics (field arrays RadiositySolve*) to a .vtp file. A "
                     "hierarchy saved in the mesh (by `hierarchy`) is reused; otherwise one is built.")
-    solve.add_argument("mesh", help="input mesh file with cell arrays of reflectance and emission")
-    solve.add_argument("-o", "--output", required=True, help="output .vtp file")
+    solve.add_argument("mesh", help="input mesh file with cell arrays of reflectance and emission, or an .obj whose "
+                                    ".mtl gives them (Kd, Ke), or colours (PLY) for the reflectance")
+    solve.add_argument("-o", "--output", required=True, metavar="OUT",
+                       help="output file: .vtp (or .vtk), or .ply / .glb (vertex colours, turn --points on); or a "
+                            "name without extension for the whole job: OUT.vtp, OUT.ply, OUT.glb with --points, and "
+                            "the picture OUT.png (skipped with a note when there is no X server)")
+    solve.add_argument("--ply", help="also write the vertex-coloured mesh to this .ply (turns --points on)")
+    solve.add_argument("--glb", help="also write the vertex-coloured mesh to this binary glTF 2.0 file, unlit, for "
+                                     "viewers outside VTK (turns --points on)")
     solve.add_argument("--elements", help="also write the transport elements of the solution to this .vtp")
     solve.add_argument("--png", help="also render the radiosity to this PNG, as the eye would see it: flat face "
                                      "colours, unlit, exposed for the walls (see --exposure), sRGB (needs an X "
@@ -279,6 +344,9 @@ def build_parser():
                        help="cell array of reflectance, each channel in [0, 1) (default Reflectance)")
     solve.add_argument("--emission", default="Emission",
                        help="cell array of emission, W per unit area (default Emission)")
+    solve.add_argument("--default-reflectance", type=_reflectance, metavar="R",
+                       help="grey reflectance in [0, 1) for faces the file gives none (no reflectance array, "
+                            "colour or .mtl Kd)")
     solver_defaults = vtkVectorRadiositySolve()
     solve.add_argument("--epsilon", type=float, default=solver_defaults.GetEpsilon(),
                        help="largest error of a link as a fraction of the emitted power; smaller is more "

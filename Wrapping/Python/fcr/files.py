@@ -52,9 +52,22 @@ def read_mesh(path):
     return data
 
 
-def write_mesh(mesh, path):
-    """Writes vtkPolyData as .vtp (XML, binary inline), .vtk (legacy) or .ply."""
+WRITABLE = (".vtp", ".vtk", ".ply", ".glb")
+
+
+def write_mesh(mesh, path, colour_name="RadiosityColor"):
+    """Writes vtkPolyData as .vtp (XML, binary inline), .vtk (legacy binary), .ply (binary, with
+    the uint8 RGB point array ``colour_name`` as vertex colours when present) or .glb (binary
+    glTF 2.0 with normals and those colours, see gltf.py)."""
     extension = os.path.splitext(path)[1].lower()
+    directory = os.path.dirname(os.path.abspath(path))
+    if extension == ".glb":
+        from .gltf import write_glb
+
+        os.makedirs(directory, exist_ok=True)
+        if write_glb(mesh, path, colour_name) is None:
+            raise MeshFileError(f"{path}: writing failed")
+        return
     if extension == ".vtp":
         writer = vtkXMLPolyDataWriter()
         # Inline binary, not appended: Debian 12's expat update breaks VTK 9.2's reading of
@@ -65,9 +78,12 @@ def write_mesh(mesh, path):
         writer.SetFileTypeToBinary()
     elif extension == ".ply":
         writer = vtkPLYWriter()
+        writer.SetFileTypeToBinary()
+        # Vertex colours: the writer takes a uint8 array of 3 components as it is ("red green blue").
+        writer.SetArrayName(colour_name)
+        writer.SetColorModeToDefault()
     else:
-        raise MeshFileError(f"{path}: cannot write {extension!r}; writable are .vtp, .vtk, .ply")
-    directory = os.path.dirname(os.path.abspath(path))
+        raise MeshFileError(f"{path}: cannot write {extension!r}; writable are {', '.join(WRITABLE)}")
     os.makedirs(directory, exist_ok=True)
     writer.SetFileName(path)
     writer.SetInputData(mesh)
