@@ -52,6 +52,16 @@ set_tests_properties(ParaView.TestScriptPipeline PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: the documented pvpython example (Documentation/pvpython-pipeline.py) with its own checks.
+add_test(NAME ParaView.DocumentationPipeline
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_SOURCE_DIR}/Documentation/pvpython-pipeline.py"
+    --plugin "$<TARGET_FILE:FaceClusterRadiosity>" --scene "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    --png "${CMAKE_CURRENT_BINARY_DIR}/cornell_box_pvpython.png")
+set_tests_properties(ParaView.DocumentationPipeline PROPERTIES
+  TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
 # The hierarchy benchmark (run by hand, see Documentation/hierarchy-benchmark.md), and a small
 # smoke run of it so it cannot rot.
 add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)

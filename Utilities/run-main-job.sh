@@ -3,7 +3,8 @@
 # - light the published Cornell box (hierarchy and radiosity solve): out/cornell_box_radiosity.vtp
 #   (cell Radiosity and Irradiance, open in ParaView), out/cornell_box_elements.vtp (the transport
 #   elements of the solution) and their pictures out/cornell_box_radiosity.png, out/cornell_box_elements.png;
-#   and the vertex-smoothed result of vtkRadiosityToPoints, out/cornell_box_points.vtp and .png;
+#   and the whole job in one command (hierarchy, solve, vtkRadiosityToPoints): the vertex-smoothed
+#   result out/cornell_box_points.vtp, with vertex colours as .ply and .glb (binary glTF), and .png;
 # - cluster the Stanford bunny: out/bunny_clusters.vtp and out/bunny_clusters.png.
 set -euo pipefail
 source_dir="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -23,5 +24,4 @@ PYTHONPATH="$build_dir/python${PYTHONPATH:+:$PYTHONPATH}" run_with_display /usr/
   --elements "$source_dir/out/cornell_box_elements.vtp" \
   --png "$source_dir/out/cornell_box_radiosity.png" --elements-png "$source_dir/out/cornell_box_elements.png"
 PYTHONPATH="$build_dir/python${PYTHONPATH:+:$PYTHONPATH}" run_with_display /usr/bin/python3 -m fcr solve \
-  "$source_dir/Data/cornell_box.vtp" -o "$source_dir/out/cornell_box_points.vtp" --points \
-  --png "$source_dir/out/cornell_box_points.png"
+  "$source_dir/Data/cornell_box.vtp" -o "$source_dir/out/cornell_box_points"
