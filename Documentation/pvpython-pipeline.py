@@ -31,6 +31,17 @@ lit = VectorRadiositySolve(Input=clusters)               # cell Radiosity and Ir
 lit.Epsilon = 1e-4                                       # the default, shown as an example of a property
 smooth = RadiosityToPoints(Input=lit)                    # point Radiosity and RadiosityColor
 
+if os.environ.get("DISPLAY"):
+    # Xvfb (xvfb-run without -noreset) restarts when its last client disconnects, and ParaView
+    # closes its OpenGL probe window just before opening the view's, which then fails now and then
+    # ("bad X server connection"). A window held open here keeps the server up in between.
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    held_window = vtkRenderWindow()
+    held_window.SetOffScreenRendering(1)
+    held_window.Initialize()
+
 view = CreateView("RenderView")
 view.ViewSize = [800, 800]
 view.OrientationAxesVisibility = 0

@@ -305,7 +305,9 @@ def build_parser():
                     "with per-face cell arrays of reflectance and emission, by face cluster "
                     "radiosity, and writes the mesh with the cell arrays Radiosity and Irradiance "
                     "and the solve's statistics (field arrays RadiositySolve*) to a .vtp file. A "
-                    "hierarchy saved in the mesh (by `hierarchy`) is reused; otherwise one is built.")
+                    "hierarchy saved in the mesh (by `hierarchy`) is reused; otherwise one is built. "
+                    "`solve MESH -o OUT` does the whole job: hierarchy, solve and vertex radiosity, "
+                    "written to OUT.vtp, OUT.ply and OUT.glb, and a picture OUT.png.")
     solve.add_argument("mesh", help="input mesh file with cell arrays of reflectance and emission, or an .obj whose "
                                     ".mtl gives them (Kd, Ke), or colours (PLY) for the reflectance")
     solve.add_argument("-o", "--output", required=True, metavar="OUT",
