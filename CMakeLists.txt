@@ -19,7 +19,7 @@ option(FCR_BUILD_TESTING "Build the tests and benchmarks" ON)
 
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc FiltersCore FiltersModeling ImagingHybrid
   IOXML IOImage RenderingCore RenderingOpenGL2 InteractionStyle TestingRendering)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)

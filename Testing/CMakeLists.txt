@@ -6,11 +6,14 @@ add_executable(fcrCoreTests
   Core/TestAnalyticFormFactors.cxx
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx
+  Core/TestCubeSphere.cxx
   Core/TestDualGraph.cxx
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
+  Core/TestMuseumScene.cxx
   Core/TestOrientedBox.cxx
+  Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
   Core/TestVertexRadiosity.cxx)
@@ -23,7 +26,7 @@ set(fcr_python_env
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
-    TestCommandLine
+    TestCommandLine TestSceneSource
     TestClusterImage)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"

@@ -3,19 +3,34 @@
 add_library(fcrCore STATIC
   ClusterCostTerms.cxx
   ClusterMoments.cxx
+  CornellBoxScene.cxx
+  CubeSphere.cxx
   DualGraph.cxx
   EmbreeRayCaster.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
+  FurnaceSphereScene.cxx
   LinkEstimator.cxx
+  MuseumScene.cxx
   OrientedBox.cxx
+  PebblePileScene.cxx
   PointTriangleFormFactor.cxx
   RadiositySolver.cxx
+  SceneMesh.cxx
   TransportElements.cxx
   TriangleMesh.cxx
   VertexRadiosity.cxx
-  VolumeClusterTree.cxx)
-target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  VolumeClusterTree.cxx
+  "${CMAKE_CURRENT_BINARY_DIR}/generated/CornellBoxData.h")
+target_include_directories(fcrCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+  PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+# The published Cornell box is compiled in, so an installed plugin needs no source tree.
+add_custom_command(
+  OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/generated/CornellBoxData.h"
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_SOURCE_DIR}/Utilities/embed_scene_data.py" cornell
+    "${CMAKE_SOURCE_DIR}/Data/cornell_box.json" "${CMAKE_CURRENT_BINARY_DIR}/generated/CornellBoxData.h"
+  DEPENDS "${CMAKE_SOURCE_DIR}/Utilities/embed_scene_data.py" "${CMAKE_SOURCE_DIR}/Data/cornell_box.json"
+  COMMENT "Compiling in the Cornell box data")
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
 target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore embree Threads::Threads)

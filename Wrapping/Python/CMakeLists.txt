@@ -6,7 +6,8 @@ set(fcr_python_files
   fcr/files.py
   fcr/messages.py
   fcr/progress.py
-  fcr/rendering.py)
+  fcr/rendering.py
+  fcr/scenes.py)
 set(fcr_python_outputs)
 foreach (file IN LISTS fcr_python_files)
   add_custom_command(

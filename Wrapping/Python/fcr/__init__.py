@@ -7,4 +7,4 @@ is the command line.
 """
 from .FaceClusterRadiosityFilters import *  # noqa: F401,F403  (the wrapped C++ filters)
 
-__all__ = ["vtkFaceClusterHierarchy", "vtkVectorRadiositySolve", "vtkRadiosityToPoints"]
+__all__ = ["vtkFaceClusterHierarchy", "vtkVectorRadiositySolve", "vtkRadiosityToPoints", "vtkRadiositySceneSource"]
