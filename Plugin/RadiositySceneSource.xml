@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="RadiositySceneSource" class="vtkRadiositySceneSource" label="Radiosity Scene">
+    <SourceProxy name="RadiositySceneSource" class="vtkRadiositySceneSource" label="Radiosity Scene Source">
       <Documentation
         long_help="Ready-made scenes with Reflectance and Emission for face cluster radiosity: the Cornell box, a museum, the furnace sphere, a pebble pile."
         short_help="Scenes to light with face cluster radiosity.">

@@ -45,6 +45,15 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: the scene source in Sources > Radiosity, every scene made from the plugin alone.
+add_test(NAME ParaView.TestSceneSourceProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestSceneSourceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestSceneSourceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
 # ParaView: the whole pipeline written as a pvpython script, no filter updated before the next.
 add_test(NAME ParaView.TestScriptPipeline
   COMMAND ParaView::pvbatch --force-offscreen-rendering

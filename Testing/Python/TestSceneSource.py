@@ -2,6 +2,9 @@
 Cornell box equal to Data/cornell_box.vtp, pebbles deterministic for a seed, the saved scenes
 under Data/ as the source makes them, and the furnace sphere solved to its closed form."""
 import os
+import subprocess
+import sys
+import tempfile
 import time
 import unittest
 
@@ -119,6 +122,29 @@ class SceneSource(unittest.TestCase):
             made = source.GetOutput()
             self.assertEqual(saved.GetNumberOfCells(), made.GetNumberOfCells(), file)
             self.assertTrue((vtk_to_numpy(saved.GetPoints().GetData()) == vtk_to_numpy(made.GetPoints().GetData())).all(), file)
+
+
+class SceneCommand(unittest.TestCase):
+    def test_scene_command_writes_the_scene(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "pebbles.vtp")
+            run = subprocess.run([sys.executable, "-m", "fcr", "scene", "pebbles", "-o", out, "--faces", "20000",
+                                  "--pebbles", "150", "--seed", "5", "-q"], capture_output=True, text=True, timeout=120)
+            self.assertEqual(run.returncode, 0, run.stderr)
+            self.assertRegex(run.stdout, r"^pebbles: 19,9\d\d faces, [\d,]+ points, [\d.]+ s -> ")
+            made = meshes.read_vtp(out)
+            source = make_scene("pebbles", faces=20_000, pebbles=150, seed=5)
+            source.Update()
+            self.assertTrue((vtk_to_numpy(made.GetPoints().GetData()) ==
+                             vtk_to_numpy(source.GetOutput().GetPoints().GetData())).all())
+            bad = subprocess.run([sys.executable, "-m", "fcr", "scene", "pebbles", "-o", out, "--pebbles", "0"],
+                                 capture_output=True, text=True, timeout=120)
+            self.assertEqual(bad.returncode, 2)
+            self.assertIn("pebbles must be between 1 and 100,000, not 0", bad.stderr)
+            unknown = subprocess.run([sys.executable, "-m", "fcr", "scene", "teapot", "-o", out],
+                                     capture_output=True, text=True, timeout=120)
+            self.assertEqual(unknown.returncode, 2)
+            self.assertIn("invalid choice: 'teapot'", unknown.stderr)
 
 
 # The furnace sphere solved by the pipeline at the default Epsilon: B = e / (1 - rho) on every face.

@@ -77,7 +77,7 @@ def _missing_materials(mesh, args):
     if not missing:
         return None
     return (f"{args.mesh} has {' and '.join(missing)}; the solver needs both. Add them to the mesh, or name "
-            f"other cell arrays with --reflectance and --emission (a library of scenes with materials is to come)")
+            f"other cell arrays with --reflectance and --emission (or try a ready-made scene: python3 -m fcr scene --help)")
 
 
 def _solve(args):
