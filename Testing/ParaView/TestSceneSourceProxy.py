@@ -27,15 +27,14 @@ hints = prototype.GetHints()
 menu = hints.FindNestedElementByName("ShowInMenu") if hints else None
 check(menu is not None and menu.GetAttribute("category") == "Radiosity", "the scene source is in Sources > Radiosity")
 fresh = vtkRadiositySceneSource()
-for name in ("Scene", "TargetFaceCount", "PebbleCount", "Seed", "FurnaceReflectance", "FurnaceEmission"):
-    prop = prototype.GetProperty(name)
-    check(prop is not None, f"property {name} exists")
-    if prop is None:
-        continue
-    doc = prop.GetDocumentation()
-    check(doc is not None and len(doc.GetDescription().strip()) > 40, f"property {name} is documented")
-    panel, cxx = prop.GetElement(0), float(getattr(fresh, "Get" + name)())
-    check(abs(panel - cxx) <= 1e-12 * abs(cxx), f"the panel's default {name} ({panel}) is the class's ({cxx})")
+NAMES = ("Scene", "TargetFaceCount", "PebbleCount", "Seed", "FurnaceReflectance", "FurnaceEmission")
+properties = {name: prototype.GetProperty(name) for name in NAMES}
+check(all(properties.values()), f"the properties {NAMES} exist")
+undocumented = [n for n, p in properties.items() if p and len(p.GetDocumentation().GetDescription().strip()) <= 40]
+check(not undocumented, f"every property is documented, not {undocumented}")
+panel = {n: p.GetElement(0) for n, p in properties.items() if p}
+cxx = {n: float(getattr(fresh, "Get" + n)()) for n in NAMES}
+check(panel == cxx, f"the panel's defaults {panel} are the class's {cxx}")
 for name in ("Seed", "FurnaceReflectance", "FurnaceEmission"):
     check(prototype.GetProperty(name).GetPanelVisibility() == "advanced", f"{name} is an advanced property")
 
