@@ -122,6 +122,8 @@ class SceneSource(unittest.TestCase):
             made = source.GetOutput()
             self.assertEqual(saved.GetNumberOfCells(), made.GetNumberOfCells(), file)
             self.assertTrue((vtk_to_numpy(saved.GetPoints().GetData()) == vtk_to_numpy(made.GetPoints().GetData())).all(), file)
+            for name in ("Reflectance", "Emission", "PartId"):
+                self.assertTrue((cells(saved, name) == cells(made, name)).all(), (file, name))
 
 
 class SceneCommand(unittest.TestCase):
