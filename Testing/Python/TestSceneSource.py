@@ -98,6 +98,31 @@ class SceneSource(unittest.TestCase):
                               "marble bunny", "bronze bunny", "floor"})
         self.assertTrue(np.allclose(bounds[0], bounds[1], atol=0.02), bounds)
 
+    def test_museum_parts_made_by_vtk_face_outwards(self):
+        """The podium (flying edges) and the bunnies (subdivided or decimated) point outwards."""
+        for target in (10_000, 100_000):
+            source = make_scene("museum", faces=target)
+            source.Update()
+            mesh = source.GetOutput()
+            points = vtk_to_numpy(mesh.GetPoints().GetData()).astype(float)
+            triangles = vtk_to_numpy(mesh.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+            a, b, c = (points[triangles[:, k]] for k in range(3))
+            normals, centres = np.cross(b - a, c - a), (a + b + c) / 3.0
+            part = cells(mesh, "PartId")
+            names = mesh.GetFieldData().GetAbstractArray("PartNames")
+            ids = {names.GetValue(i): i for i in range(names.GetNumberOfValues())}
+            for bunny in ("marble bunny", "bronze bunny"):
+                chosen = part == ids[bunny]
+                volume = np.einsum("ij,ij->i", a[chosen], np.cross(b[chosen], c[chosen])).sum() / 6.0
+                self.assertGreater(volume, 0.0, (target, bunny))  # a closed surface: out means positive
+            podium = part == ids["podium"]
+            top = podium & (centres[:, 1] > 0.9)
+            self.assertGreater(int(top.sum()), 0)
+            self.assertTrue((normals[top][:, 1] > 0).mean() > 0.95, target)
+            side = podium & (centres[:, 1] < 0.4) & (centres[:, 1] > 0.1)
+            outward = np.einsum("ij,ij->i", normals[side][:, [0, 2]], centres[side][:, [0, 2]] - [6.0, 4.6])
+            self.assertTrue((outward > 0).mean() > 0.95, target)
+
     def test_pebbles_are_deterministic_for_a_seed(self):
         def points(seed):
             source = make_scene("pebbles", faces=20_000, pebbles=150, seed=seed)
