@@ -6,11 +6,14 @@ add_executable(fcrCoreTests
   Core/TestAnalyticFormFactors.cxx
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx
+  Core/TestCubeSphere.cxx
   Core/TestDualGraph.cxx
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
+  Core/TestMuseumScene.cxx
   Core/TestOrientedBox.cxx
+  Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
   Core/TestRefinedVertexRadiosity.cxx
@@ -25,7 +28,7 @@ set(fcr_python_env
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
-    TestCommandLine TestMeshFiles
+    TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
@@ -42,6 +45,15 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   # ParaView's own drivers fail a test on these lines; so do we.
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: the scene source in Sources > Radiosity, every scene made from the plugin alone.
+add_test(NAME ParaView.TestSceneSourceProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestSceneSourceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestSceneSourceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
 # ParaView: the whole pipeline written as a pvpython script, no filter updated before the next.

@@ -89,7 +89,7 @@ def _missing_materials(mesh, args):
     if args.reflectance in lacks:
         how.append("--default-reflectance R gives every face the grey reflectance R")
     return (f"{args.mesh} has {' and '.join(missing)}; the solver needs both. To add them: {'; '.join(how)}. "
-            f"Cell arrays of other names: --reflectance and --emission")
+            f"Cell arrays of other names: --reflectance and --emission. Or try a ready-made scene: python3 -m fcr scene --help")
 
 
 def _outputs(args):
@@ -380,6 +380,10 @@ def build_parser():
                        help="budget: seconds of refinement (0: no limit; the first, coarsest pass always finishes)")
     _add_hierarchy_options(solve, hierarchy_defaults)
     solve.set_defaults(run=_solve)
+
+    from . import scenes
+
+    scenes.add_command(commands)
     return parser
 
 
