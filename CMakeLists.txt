@@ -24,6 +24,7 @@ find_package(VTK REQUIRED COMPONENTS
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
+include(CMake/FaceClusterRadiosityInstall.cmake)
 
 # The core library: the algorithms of the paper, no VTK types.
 add_subdirectory(Filters/Core)
@@ -48,10 +49,16 @@ vtk_module_wrap_python(
   MODULES ${fcr_modules}
   TARGET FaceClusterRadiosity::Python
   PYTHON_PACKAGE fcr
-  MODULE_DESTINATION python
+  MODULE_DESTINATION "${FCR_PYTHON_SITE_DIR}"
+  LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   INSTALL_EXPORT FaceClusterRadiosityPython
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF)
+# Tests and scripts import the package from build/python (a folder in builds made before this link).
+if (IS_DIRECTORY "${CMAKE_BINARY_DIR}/python" AND NOT IS_SYMLINK "${CMAKE_BINARY_DIR}/python")
+  file(REMOVE_RECURSE "${CMAKE_BINARY_DIR}/python")
+endif ()
+file(CREATE_LINK "${FCR_PYTHON_SITE_DIR}" "${CMAKE_BINARY_DIR}/python" SYMBOLIC)
 add_subdirectory(Wrapping/Python)
 
 # ParaView plugin FaceClusterRadiosity.
@@ -62,7 +69,8 @@ paraview_plugin_scan(
 paraview_plugin_build(
   PLUGINS ${fcr_plugins}
   AUTOLOAD FaceClusterRadiosity
-  LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins")
+  LIBRARY_SUBDIRECTORY "${FCR_PARAVIEW_PLUGIN_SUBDIR}")
+fcr_install_paraview_autoload_link(FaceClusterRadiosity)
 
 if (FCR_BUILD_TESTING)
   enable_testing()

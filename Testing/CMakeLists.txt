@@ -67,3 +67,38 @@ target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURC
 target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
+
+# Install: `cmake --install` staged into a scratch root outside the source and build trees (see
+# Install/StageInstall.py), then python3, pvpython and `python3 -m fcr` use it through their
+# default look-ups, run from that root's empty folder `work`; the last test uninstalls it.
+string(MD5 fcr_build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${fcr_build_hash}" 0 8 fcr_build_hash)
+set(fcr_stage_root "/tmp/fcr-staged-install-${fcr_build_hash}")
+set(fcr_stage_work "${fcr_stage_root}/work")
+add_test(NAME Install.Stage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/StageInstall.py" stage
+    "${fcr_stage_root}" "${CMAKE_BINARY_DIR}" "$<TARGET_FILE:ParaView::pvpython>")
+add_test(NAME Install.Python
+  COMMAND "${fcr_stage_root}/usr/bin/python3" "${CMAKE_CURRENT_SOURCE_DIR}/Install/CheckInstalledPython.py"
+    "${fcr_stage_root}"
+  WORKING_DIRECTORY "${fcr_stage_work}")
+add_test(NAME Install.ParaViewAutoload
+  COMMAND "${fcr_stage_root}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/Install/CheckInstalledPlugin.py"
+    "${fcr_stage_root}"
+  WORKING_DIRECTORY "${fcr_stage_work}")
+add_test(NAME Install.CommandLine
+  COMMAND "${fcr_stage_root}/usr/bin/python3" -m fcr solve "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    -o cornell_box_radiosity.vtp
+  WORKING_DIRECTORY "${fcr_stage_work}")
+set_tests_properties(Install.CommandLine PROPERTIES PASS_REGULAR_EXPRESSION "9470 faces, hierarchy")
+add_test(NAME Install.Unstage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/StageInstall.py" unstage
+    "${fcr_stage_root}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(Install.Stage PROPERTIES FIXTURES_SETUP FcrInstalled)
+set_tests_properties(Install.Unstage PROPERTIES FIXTURES_CLEANUP FcrInstalled)
+set_tests_properties(Install.Python Install.ParaViewAutoload Install.CommandLine PROPERTIES
+  FIXTURES_REQUIRED FcrInstalled
+  TIMEOUT 120
+  # A user's environment: nothing set for this project.
+  ENVIRONMENT_MODIFICATION "PYTHONPATH=unset:;LD_LIBRARY_PATH=unset:;PV_PLUGIN_PATH=unset:;PV_PLUGIN_CONFIG_FILE=unset:"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback;FAILED")
