@@ -102,3 +102,29 @@ set_tests_properties(Install.Python Install.ParaViewAutoload Install.CommandLine
   # A user's environment: nothing set for this project.
   ENVIRONMENT_MODIFICATION "PYTHONPATH=unset:;LD_LIBRARY_PATH=unset:;PV_PLUGIN_PATH=unset:;PV_PLUGIN_CONFIG_FILE=unset:"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback;FAILED")
+
+# The real ParaView GUI (under ctest's Xvfb), started from the staged install so that it loads the
+# plugin on start-up as a user's does; --dr keeps a user's settings (and plugins) out. The Cornell
+# box pipeline built by script, then the same from Documentation/cornell_box.pvsm, each screenshot
+# compared with one baseline.
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/GUI")
+foreach (mode IN ITEMS Pipeline State)
+  add_test(NAME GUI.CornellBox${mode}
+    COMMAND "${fcr_stage_root}/usr/bin/paraview" --dr "--script=${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestCornellBoxGUI.py" --exit
+    WORKING_DIRECTORY "${fcr_stage_work}")
+  set(fcr_gui_env
+    "FCR_SCENE=${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    "FCR_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/CornellBoxGUI.png"
+    "FCR_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI")
+  if (mode STREQUAL "State")
+    list(APPEND fcr_gui_env "FCR_STATE=${CMAKE_SOURCE_DIR}/Documentation/cornell_box.pvsm")
+  endif ()
+  string(TOLOWER "${mode}" fcr_gui_mode)
+  set_tests_properties(GUI.CornellBox${mode} PROPERTIES
+    FIXTURES_REQUIRED FcrInstalled
+    TIMEOUT 180
+    ENVIRONMENT "${fcr_gui_env}"
+    ENVIRONMENT_MODIFICATION "PYTHONPATH=unset:;LD_LIBRARY_PATH=unset:;PV_PLUGIN_PATH=unset:;PV_PLUGIN_CONFIG_FILE=unset:"
+    PASS_REGULAR_EXPRESSION "GUI Cornell box \\(${fcr_gui_mode}\\)"
+    FAIL_REGULAR_EXPRESSION "Traceback;FAILED;ERROR: ;ERR\\|")
+endforeach ()
