@@ -99,6 +99,13 @@ int vtkRadiosityToPoints::RequestData(
     vtkErrorMacro("Input or output is not vtkPolyData.");
     return 0;
   }
+  // Aborted upstream (this VTK flags an aborted filter's outputs, and CheckAbort sees it): the empty
+  // input is no fault of the user's, so no warning about it.
+  if (this->CheckAbort())
+  {
+    output->Initialize();
+    return 1;
+  }
   output->ShallowCopy(original);
   if (original->GetNumberOfCells() == 0 || original->GetNumberOfPoints() == 0)
   {

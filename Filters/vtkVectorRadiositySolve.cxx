@@ -347,6 +347,14 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("Input or output is not vtkPolyData.");
     return 0;
   }
+  // Aborted upstream or before the start (this VTK flags an aborted filter's outputs, and CheckAbort
+  // sees it): empty outputs, no complaint about the missing hierarchy.
+  if (this->CheckAbort())
+  {
+    output->Initialize();
+    elementsOutput->Initialize();
+    return 1;
+  }
   // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
   // stays to be mistaken for this one's.
   output->ShallowCopy(input);

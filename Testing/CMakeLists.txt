@@ -52,6 +52,16 @@ set_tests_properties(ParaView.TestScriptPipeline PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: a long solve aborted from pvpython through an observer on its progress.
+add_test(NAME ParaView.TestAbortSolve
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestAbortSolve.py"
+    "$<TARGET_FILE:FaceClusterRadiosity>" "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp")
+set_tests_properties(ParaView.TestAbortSolve PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "the next update solved 9470 faces"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback;FAILED")
+
 # The hierarchy benchmark (run by hand, see Documentation/hierarchy-benchmark.md), and a small
 # smoke run of it so it cannot rot.
 add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)
