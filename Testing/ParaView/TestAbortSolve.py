@@ -16,15 +16,6 @@ from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm
 plugin, scene = sys.argv[1], sys.argv[2]
 LoadPlugin(plugin, remote=False, ns=globals())
 
-failures = []
-
-
-def check(condition, message):
-    if not condition:
-        failures.append(message)
-        print("FAILED: " + message)
-
-
 clusters = FaceClusterHierarchy(Input=XMLPolyDataReader(FileName=[scene]))  # noqa: F405
 clusters.UpdatePipeline()
 # A small Epsilon: a solve of many seconds on the Cornell box (1.5 s at the default 1e-4).
@@ -54,21 +45,20 @@ observers = [solver.AddObserver(vtkCommand.ProgressEvent, on_progress),
 abort["start"] = time.monotonic()
 smooth.UpdatePipeline()
 ended = time.monotonic()
-check(abort["requested"] is not None, "the solve ended before the abort was requested")
-if abort["requested"] is not None:
-    stop_seconds = ended - abort["requested"]
-    check(stop_seconds < 1.0, f"the solve took {stop_seconds:.2f} s to stop after the abort")
-    check(abort["progress"] < 0.9, f"the abort came only at progress {abort['progress']:.2f}")
-check(any("aborted" in w for w in warnings), f"no warning says the solve was aborted: {warnings}")
+assert abort["requested"] is not None, "the solve ended before the abort was requested"
+stop_seconds = ended - abort["requested"]
+assert stop_seconds < 1.0, f"the solve took {stop_seconds:.2f} s to stop after the abort"
+assert abort["progress"] < 0.9, f"the abort came only at progress {abort['progress']:.2f}"
+assert any("aborted" in w for w in warnings), f"no warning says the solve was aborted: {warnings}"
 faces = lit.GetDataInformation(0).GetNumberOfCells()
 elements = lit.GetDataInformation(1).GetNumberOfCells()
-check(faces == 0 and elements == 0, f"aborted outputs have {faces} faces and {elements} elements")
-check("Radiosity" not in lit.CellData.keys(), "the aborted output has a Radiosity array")
+assert faces == 0 and elements == 0, f"aborted outputs have {faces} faces and {elements} elements"
+assert "Radiosity" not in lit.CellData.keys(), "the aborted output has a Radiosity array"
 flagged = [port for port in (0, 1) if solver.GetOutputInformation(port).Get(vtkAlgorithm.ABORTED())]
-check(flagged == [0, 1], f"outputs flagged as aborted: {flagged}")
+assert flagged == [0, 1], f"outputs flagged as aborted: {flagged}"
 points = smooth.GetDataInformation().GetNumberOfPoints()
 downstream = smooth.GetClientSideObject().GetOutputInformation(0).Get(vtkAlgorithm.ABORTED())
-check(points == 0 and downstream, f"downstream of the abort: {points} points, flagged {downstream}")
+assert points == 0 and downstream, f"downstream of the abort: {points} points, flagged {downstream}"
 
 # The filter is not stuck aborted: the next update (default Epsilon) solves in full.
 for observer in observers:
@@ -77,12 +67,10 @@ solver.SetAbortExecute(0)
 lit.Epsilon = 1e-4
 smooth.UpdatePipeline()
 solved = lit.GetDataInformation(0).GetNumberOfCells()
-check(solved == 9470 and "Radiosity" in lit.CellData.keys(), f"the solve after the abort has {solved} faces")
-check(not solver.GetOutputInformation(0).Get(vtkAlgorithm.ABORTED()), "the full solve is still flagged aborted")
-check("RadiosityColor" in smooth.PointData.keys(), "no RadiosityColor after the full solve")
+assert solved == 9470 and "Radiosity" in lit.CellData.keys(), f"the solve after the abort has {solved} faces"
+assert not solver.GetOutputInformation(0).Get(vtkAlgorithm.ABORTED()), "the full solve is still flagged aborted"
+assert "RadiosityColor" in smooth.PointData.keys(), "no RadiosityColor after the full solve"
 
-if failures:
-    sys.exit(1)
 print(f"aborted at progress {abort['progress']:.3f}, stopped {stop_seconds * 1000:.0f} ms after the request "
       f"({ended - abort['start']:.2f} s in all) with empty outputs and the warning \"{warnings[-1]}\"; "
       f"the next update solved {solved} faces")
