@@ -22,13 +22,13 @@
         </DataTypeDomain>
         <Documentation>A surface mesh (vtkPolyData). Apply Extract Surface first to other data sets.</Documentation>
       </InputProperty>
-      <IdTypeVectorProperty name="ClusterCount" command="SetClusterCount" number_of_elements="1" default_values="100">
+      <IntVectorProperty name="ClusterCount" command="SetClusterCount" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>
           Number of clusters in the cut labelled by the cell array FaceClusterId (never fewer than the
           mesh has connected pieces). Only the labels depend on it; the hierarchy does not.
         </Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <IntVectorProperty name="GenerateClusterIds" command="SetGenerateClusterIds" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Add the cell array FaceClusterId, the cluster of every face at the cut with ClusterCount clusters, for colouring.</Documentation>
@@ -95,7 +95,6 @@
       <PropertyGroup label="Viewing">
         <Property name="ClusterCount"/>
         <Property name="GenerateClusterIds"/>
-        <Property name="ReuseInputHierarchy"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Radiosity"/>

@@ -56,9 +56,14 @@ if state:
     if smooth is None:
         fail(f"{state} has no RadiosityToPoints1: {list(GetSources())}")
 else:
+    # As a GUI user does: each filter applied before the next is made on it, so that the array
+    # choices are filled from data (and the state file saved from here names them).
     reader = XMLPolyDataReader(registrationName="cornell_box.vtp", FileName=[scene])
+    reader.UpdatePipeline()
     clusters = FaceClusterHierarchy(registrationName="FaceClusterHierarchy1", Input=reader)  # noqa: F405
+    clusters.UpdatePipeline()
     lit = VectorRadiositySolve(registrationName="VectorRadiositySolve1", Input=clusters)  # noqa: F405
+    lit.UpdatePipeline()
     smooth = RadiosityToPoints(registrationName="RadiosityToPoints1", Input=lit)  # noqa: F405
     view = GetActiveViewOrCreate("RenderView")
     display = Show(smooth, view)
@@ -79,6 +84,9 @@ smooth.UpdatePipeline()
 points = smooth.GetDataInformation().GetNumberOfPoints()
 if "RadiosityColor" not in smooth.PointData.keys():
     fail(f"no RadiosityColor: {list(smooth.PointData.keys())}")
+lit = FindSource("VectorRadiositySolve1")
+if lit.Reflectance[1] != "Reflectance" or lit.Emission[1] != "Emission":
+    fail(f"the solve reads {lit.Reflectance}, {lit.Emission}")
 display = GetDisplayProperties(smooth, view)
 if display.ColorArrayName[1] != "RadiosityColor" or display.MapScalars != 0:
     fail(f"coloured by {display.ColorArrayName}, MapScalars {display.MapScalars}")
