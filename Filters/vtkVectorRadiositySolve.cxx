@@ -347,10 +347,14 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("Input or output is not vtkPolyData.");
     return 0;
   }
-  // Aborted upstream or before the start (this VTK flags an aborted filter's outputs, and CheckAbort
-  // sees it): empty outputs, no complaint about the missing hierarchy.
+  // Aborted before the start, or upstream (this VTK flags an aborted filter's outputs, and
+  // CheckAbort sees it): empty outputs, and no complaint about the missing hierarchy.
   if (this->CheckAbort())
   {
+    if (this->GetAbortExecute())
+    {
+      vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
+    }
     output->Initialize();
     elementsOutput->Initialize();
     return 1;
