@@ -398,6 +398,18 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("Input or output is not vtkPolyData.");
     return 0;
   }
+  // Aborted before the start, or upstream (this VTK flags an aborted filter's outputs, and
+  // CheckAbort sees it): empty outputs, and no complaint about the missing hierarchy.
+  if (this->CheckAbort())
+  {
+    if (this->GetAbortExecute())
+    {
+      vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
+    }
+    output->Initialize();
+    elementsOutput->Initialize();
+    return 1;
+  }
   // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
   // stays to be mistaken for this one's.
   output->ShallowCopy(input);
