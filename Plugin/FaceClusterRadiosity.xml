@@ -235,7 +235,7 @@
           another seed shows how much the result depends on the sampling.
         </Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      <IntVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Budget: the most transport elements the solve may create, 0 for no limit. With any budget, Epsilon
@@ -244,14 +244,14 @@
           (RadiositySolveBudgetReached, LinksOverError, EpsilonReached) say how far it got. Never exceeded;
           the result stays deterministic.
         </Documentation>
-      </IdTypeVectorProperty>
-      <IdTypeVectorProperty name="MaximumLinks" command="SetMaximumLinks" number_of_elements="1" default_values="0" panel_visibility="advanced">
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumLinks" command="SetMaximumLinks" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
           Budget: the most links the solution may hold, 0 for no limit (see Maximum Elements). Never exceeded;
           the result stays deterministic.
         </Documentation>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <DoubleVectorProperty name="TimeLimit" command="SetTimeLimit" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
