@@ -29,7 +29,7 @@
           many separate closed pebbles piled on a floor.
         </Documentation>
       </IntVectorProperty>
-      <IdTypeVectorProperty name="TargetFaceCount" command="SetTargetFaceCount" number_of_elements="1" default_values="100000">
+      <IntVectorProperty name="TargetFaceCount" command="SetTargetFaceCount" number_of_elements="1" default_values="100000">
         <IntRangeDomain name="range" min="10000" max="5000000"/>
         <Documentation>
           About how many triangles the museum, the furnace sphere and the pebble pile get (accepted from
@@ -39,7 +39,7 @@
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Scene" value="0" inverse="1"/>
         </Hints>
-      </IdTypeVectorProperty>
+      </IntVectorProperty>
       <IntVectorProperty name="PebbleCount" command="SetPebbleCount" number_of_elements="1" default_values="1000">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>

@@ -58,8 +58,12 @@ if state:
 else:
     # As a GUI user does: each filter applied before the next is made on it, so that the array
     # choices are filled from data (and the state file saved from here names them).
-    reader = XMLPolyDataReader(registrationName="cornell_box.vtp", FileName=[scene])
+    # The scene from Sources > Radiosity (the plugin's own copy of the published box, equal to
+    # Data/cornell_box.vtp), so the test needs no data file.
+    reader = RadiositySceneSource(registrationName="CornellBox", Scene="Cornell Box")  # noqa: F405
     reader.UpdatePipeline()
+    if reader.GetDataInformation().GetNumberOfCells() != 9470:
+        fail(f"the Cornell box scene has {reader.GetDataInformation().GetNumberOfCells()} faces, not 9470")
     clusters = FaceClusterHierarchy(registrationName="FaceClusterHierarchy1", Input=reader)  # noqa: F405
     clusters.UpdatePipeline()
     lit = VectorRadiositySolve(registrationName="VectorRadiositySolve1", Input=clusters)  # noqa: F405
