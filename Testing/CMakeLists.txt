@@ -10,6 +10,7 @@ add_executable(fcrCoreTests
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
+  Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
@@ -64,6 +65,6 @@ set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300)
 add_executable(BenchmarkSolver Benchmarks/BenchmarkSolver.cxx "${CMAKE_SOURCE_DIR}/Filters/vtkPolyDataTriangles.cxx")
 target_include_directories(BenchmarkSolver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_SOURCE_DIR}/Filters")
 target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
-target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::FiltersCore VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)

@@ -5,9 +5,11 @@ add_library(fcrCore STATIC
   ClusterMoments.cxx
   DualGraph.cxx
   EmbreeRayCaster.cxx
+  EmitterSampler.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
   LinkEstimator.cxx
+  MonteCarloReference.cxx
   OrientedBox.cxx
   PointTriangleFormFactor.cxx
   RadiositySolver.cxx

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,8 @@ struct EmbreeRayCaster::Scene
 {
   RTCDevice Device = nullptr;
   RTCScene Handle = nullptr;
+  /// The mesh face of each Embree primitive (zero-area faces are left out of the scene).
+  LargeVector<Index> Faces;
 };
 
 EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_unique<Scene>())
@@ -42,10 +45,12 @@ EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_uniq
   auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
     geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kept));
   std::size_t next = 0;
+  this->Impl->Faces.resize(kept);
   for (Index f = 0; f < mesh.FaceCount(); ++f)
   {
     if (mesh.Area(f) > 0.0)
     {
+      this->Impl->Faces[next] = f;
       for (int corner = 0; corner < 3; ++corner)
       {
         indices[3 * next + corner] = static_cast<unsigned>(mesh.Triangles[f][corner]);
@@ -91,6 +96,43 @@ bool EmbreeRayCaster::Occluded(const Vector3& from, const Vector3& to, double ma
   ray.flags = 0;
   rtcOccluded1(this->Impl->Handle, &context, &ray);
   return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+}
+
+RayHit EmbreeRayCaster::ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore, double far) const
+{
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  RTCRayHit query;
+  query.ray.org_x = static_cast<float>(origin.x());
+  query.ray.org_y = static_cast<float>(origin.y());
+  query.ray.org_z = static_cast<float>(origin.z());
+  query.ray.dir_x = static_cast<float>(direction.x());
+  query.ray.dir_y = static_cast<float>(direction.y());
+  query.ray.dir_z = static_cast<float>(direction.z());
+  query.ray.tnear = 0.0f;
+  query.ray.time = 0.0f;
+  query.ray.mask = std::numeric_limits<unsigned>::max();
+  query.ray.id = 0;
+  query.ray.flags = 0;
+  // A flat face meets a ray at most once: when it is the ignored one, go on past it once.
+  for (int attempt = 0; attempt < 2; ++attempt)
+  {
+    query.ray.tfar = std::isfinite(far) ? static_cast<float>(far) : std::numeric_limits<float>::infinity();
+    query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(this->Impl->Handle, &context, &query);
+    if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID)
+    {
+      return RayHit();
+    }
+    const Index face = this->Impl->Faces[query.hit.primID];
+    if (face != ignore)
+    {
+      return RayHit{ face, static_cast<double>(query.ray.tfar) };
+    }
+    query.ray.tnear = std::nextafter(query.ray.tfar, std::numeric_limits<float>::infinity());
+  }
+  return RayHit();
 }
 
 } // namespace fcr

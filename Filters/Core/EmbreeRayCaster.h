@@ -1,7 +1,7 @@
 #pragma once
 /// @file EmbreeRayCaster.h
 /// @brief RayCaster over Embree 3: one static triangle scene (single precision, as Embree
-/// stores it), occlusion rays with rtcOccluded1.
+/// stores it), occlusion rays with rtcOccluded1, closest hits with rtcIntersect1.
 
 #include "RayCaster.h"
 
@@ -20,6 +20,9 @@ public:
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
 
   bool Occluded(const Vector3& from, const Vector3& to, double margin = 1e-4) const override;
+
+  RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore = -1,
+    double far = std::numeric_limits<double>::infinity()) const override;
 
 private:
   struct Scene;

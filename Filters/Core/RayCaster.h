@@ -2,11 +2,23 @@
 /// @file RayCaster.h
 /// @brief The seam for visibility: does anything of the scene block the open segment between
 /// two points? The solver asks this for sample pairs of a link; EmbreeRayCaster answers it.
+/// Paths of the Monte Carlo reference also ask which face a ray meets first.
 
 #include "TriangleMesh.h"
 
+#include <limits>
+
 namespace fcr
 {
+
+/// The first face a ray meets: Face is -1 when it meets none.
+struct RayHit
+{
+  Index Face = -1;
+  /// The ray parameter t of the hit point origin + t direction.
+  double Distance = std::numeric_limits<double>::infinity();
+  bool Hit() const { return this->Face >= 0; }
+};
 
 class RayCaster
 {
@@ -17,6 +29,12 @@ public:
   /// fraction `margin` of its length at both ends (so points on the surfaces themselves do not
   /// occlude themselves). Safe to call from several threads at once.
   virtual bool Occluded(const Vector3& from, const Vector3& to, double margin = 1e-4) const = 0;
+
+  /// The nearest face (an index of the mesh the caster was built from) that the ray
+  /// origin + t direction meets for t in (0, far), from either side, leaving out the face
+  /// `ignore` (the one the ray starts on; -1 for none). Safe to call from several threads.
+  virtual RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore = -1,
+    double far = std::numeric_limits<double>::infinity()) const = 0;
 };
 
 } // namespace fcr

@@ -168,6 +168,14 @@ inline TriangleMesh IcoSphere(int subdivisions, double radius = 1.0)
   return mesh;
 }
 
+/// A geodesic sphere of radius 1 seen from inside (normals inward): a closed enclosure.
+inline TriangleMesh InwardSphere(int subdivisions)
+{
+  TriangleMesh mesh = IcoSphere(subdivisions);
+  Flip(mesh);
+  return mesh;
+}
+
 /// A flat disk of the given radius in the plane z = height, `rings` rings of triangles
 /// (6 r^2 triangles), normals +z (or -z when `down`).
 inline TriangleMesh Disk(double radius, int rings, double height = 0.0, bool down = false)

@@ -69,3 +69,56 @@ TEST(EmbreeRayCaster, CountsAgreeAcrossThreads)
   b.join();
   EXPECT_EQ(first + second, serial);
 }
+
+TEST(EmbreeRayCaster, ClosestHitFindsTheNearestFaceAndItsDistance)
+{
+  const TriangleMesh mesh = Scene(true);
+  const EmbreeRayCaster caster(mesh);
+  // Up from the lower square: the blocker (faces 16 and 17, after 8 + 8 of the two squares)
+  // at z = 0.5, or past it the upper square at z = 1.
+  const RayHit blocked = caster.ClosestHit(Vector3(0.5, 0.5, 0.0), Vector3(0, 0, 1));
+  ASSERT_TRUE(blocked.Hit());
+  EXPECT_GE(blocked.Face, 16);
+  EXPECT_NEAR(blocked.Distance, 0.5, 1e-6);
+  const RayHit open = caster.ClosestHit(Vector3(0.1, 0.1, 0.0), Vector3(0, 0, 2));
+  ASSERT_TRUE(open.Hit());
+  EXPECT_GE(open.Face, 8);
+  EXPECT_LT(open.Face, 16);
+  EXPECT_NEAR(open.Distance, 0.5, 1e-6) << "t in units of the direction's length";
+  const Vector3 p = Vector3(0.1, 0.1, 0.0) + open.Distance * Vector3(0, 0, 2);
+  EXPECT_NEAR(p.z(), 1.0, 1e-6);
+  // From either side; nothing beyond `far`, nothing when the ray leaves the scene.
+  EXPECT_TRUE(caster.ClosestHit(Vector3(0.5, 0.5, 2.0), Vector3(0, 0, -1)).Hit());
+  EXPECT_FALSE(caster.ClosestHit(Vector3(0.5, 0.5, 0.0), Vector3(0, 0, 1), -1, 0.4).Hit());
+  EXPECT_FALSE(caster.ClosestHit(Vector3(0.5, 0.5, 0.0), Vector3(1, 0, 0)).Hit());
+}
+
+TEST(EmbreeRayCaster, ClosestHitPassesTheFaceItStartsOn)
+{
+  const TriangleMesh mesh = Scene(false);
+  const EmbreeRayCaster caster(mesh);
+  // A point on face 0 of the lower square, going up through it at a grazing start.
+  const Vector3 start(0.3, 0.1, 0.0);
+  const RayHit any = caster.ClosestHit(start - Vector3(0, 0, 1e-3), Vector3(0, 0, 1));
+  ASSERT_TRUE(any.Hit());
+  EXPECT_LT(any.Face, 8) << "without `ignore` the lower square is met first";
+  const RayHit past = caster.ClosestHit(start - Vector3(0, 0, 1e-3), Vector3(0, 0, 1), any.Face);
+  ASSERT_TRUE(past.Hit());
+  EXPECT_GE(past.Face, 8);
+  EXPECT_NEAR(past.Distance, 1.001, 1e-5);
+}
+
+TEST(EmbreeRayCaster, ClosestHitNamesMeshFacesWhenZeroAreaFacesAreLeftOut)
+{
+  TriangleMesh mesh = Scene(false);
+  // A degenerate face first shifts every Embree primitive by one.
+  mesh.Triangles.insert(mesh.Triangles.begin(), Triangle{ 0, 0, 1 });
+  const EmbreeRayCaster caster(mesh);
+  const RayHit hit = caster.ClosestHit(Vector3(0.2, 0.7, 0.5), Vector3(0, 0, 1));
+  ASSERT_TRUE(hit.Hit());
+  const Triangle& t = mesh.Triangles[hit.Face];
+  for (Index v : t)
+  {
+    EXPECT_NEAR(mesh.Points[v].z(), 1.0, 1e-12) << "the face met is one of the upper square's";
+  }
+}

@@ -26,13 +26,6 @@ RadiositySettings WithEpsilon(double epsilon)
   return settings;
 }
 
-TriangleMesh InwardSphere(int subdivisions)
-{
-  TriangleMesh mesh = IcoSphere(subdivisions);
-  Flip(mesh);
-  return mesh;
-}
-
 /// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
 /// that casts shadows: a closed scene with corners, contact-free occlusion and colour.
 /// A 6 x 6 x 3 room seen from inside (16 x 16 squares per side), floor at z = 0.
