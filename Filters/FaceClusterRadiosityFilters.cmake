@@ -5,16 +5,20 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.cxx"
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.cxx"
     "${fcr_filters_dir}/vtkPolyDataTriangles.cxx"
+    "${fcr_filters_dir}/vtkRadiosityArrays.cxx"
+    "${fcr_filters_dir}/vtkRadiosityReference.cxx"
     "${fcr_filters_dir}/vtkRadiosityToPoints.cxx"
     "${fcr_filters_dir}/vtkSelectedCellArray.cxx"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.cxx"
   HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.h"
+    "${fcr_filters_dir}/vtkRadiosityReference.h"
     "${fcr_filters_dir}/vtkRadiosityToPoints.h"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.h"
   PRIVATE_HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"
     "${fcr_filters_dir}/vtkPolyDataTriangles.h"
+    "${fcr_filters_dir}/vtkRadiosityArrays.h"
     "${fcr_filters_dir}/vtkSelectedCellArray.h")
 vtk_module_include(FaceClusterRadiosity::Filters
   PUBLIC "$<BUILD_INTERFACE:${fcr_filters_dir}>")

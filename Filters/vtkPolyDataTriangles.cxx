@@ -2,9 +2,11 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTriangleFilter.h"
 
 #include <cmath>
 #include <sstream>
@@ -80,5 +82,26 @@ bool ToTriangleMesh(vtkPolyData* input, fcr::TriangleMesh& mesh, std::string& pr
     return false;
   }
   return true;
+}
+
+vtkSmartPointer<vtkPolyData> OnlyTriangles(vtkPolyData* input, vtkIdType& dropped)
+{
+  dropped = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  bool triangles = dropped == 0 && input->GetNumberOfStrips() == 0;
+  vtkCellArray* polys = input->GetPolys();
+  for (vtkIdType c = 0; triangles && polys && c < polys->GetNumberOfCells(); ++c)
+  {
+    triangles = polys->GetCellSize(c) == 3;
+  }
+  if (triangles)
+  {
+    return input;
+  }
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(input);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  return triangulate->GetOutput();
 }
 }

@@ -1,9 +1,8 @@
 #include "vtkVectorRadiositySolve.h"
 
-#include "vtkSelectedCellArray.h"
-
 #include "vtkFaceClusterHierarchyArrays.h"
 #include "vtkPolyDataTriangles.h"
+#include "vtkRadiosityArrays.h"
 
 #include "EmbreeRayCaster.h"
 #include "RadiositySolver.h"
@@ -38,20 +37,6 @@ vtkStandardNewMacro(vtkVectorRadiositySolve);
 
 namespace
 {
-/// A 3-component double cell array holding one Vector3 per face.
-vtkSmartPointer<vtkDoubleArray> ToCellArray(const char* name, const fcr::LargeVector<fcr::Vector3>& values)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  if (!values.empty())
-  {
-    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(fcr::Vector3));
-  }
-  return array;
-}
-
 template <typename ArrayType, typename Value>
 void AddStatistic(vtkFieldData* fieldData, const char* name, Value value)
 {
@@ -108,39 +93,6 @@ void RemoveSolveArrays(vtkPolyData* output)
   {
     cd->RemoveArray(name);
   }
-}
-
-/// Whether one channel value of a material is acceptable (NaN never is).
-using ChannelCheck = bool (*)(double);
-bool ValidReflectance(double v)
-{
-  return v >= 0.0 && v < 1.0;
-}
-bool ValidEmission(double v)
-{
-  return v >= 0.0 && std::isfinite(v);
-}
-
-/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
-/// with a channel that fails `valid`.
-vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
-{
-  const vtkIdType faces = array->GetNumberOfTuples();
-  const int components = array->GetNumberOfComponents();
-  values.resize(faces);
-  vtkIdType bad = 0;
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    bool ok = true;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double v = array->GetComponent(f, components == 3 ? c : 0);
-      values[f][c] = v;
-      ok = ok && valid(v);
-    }
-    bad += ok ? 0 : 1;
-  }
-  return bad;
 }
 
 /// Output port 1: the leaves' geometry, one triangle per input face under a cluster or face
@@ -270,52 +222,11 @@ const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
 
 bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials)
 {
-  struct Material
+  std::string problem;
+  if (!vtkRadiosityArrays::ReadMaterials(this, input, materials, problem))
   {
-    int ArrayIndex;
-    const char* Default;
-    const char* Role;
-    fcr::LargeVector<fcr::Vector3>* Values;
-    ChannelCheck Valid;
-    const char* Rule;
-    const char* Bad;
-  };
-  const Material wanted[2] = {
-    { 0, "Reflectance", "diffuse reflectance", &materials.Reflectance, ValidReflectance,
-      "Reflectance must be below 1 (no surface reflects more light than it receives) and at least 0",
-      "a channel outside [0, 1) or NaN" },
-    { 1, "Emission", "emission", &materials.Emission, ValidEmission, "Emission must be finite and at least 0",
-      "a negative, NaN or infinite channel" }
-  };
-  for (const Material& m : wanted)
-  {
-    std::string name;
-    vtkDataArray* array = vtkSelectedCellArray::Get(this, m.ArrayIndex, input, m.Default, name);
-    if (!array)
-    {
-      vtkErrorMacro("The input has no cell array '" << name << "' (" << m.Role
-                                                     << ", 1 or 3 components per face); add it or select another.");
-      return false;
-    }
-    if (array->GetNumberOfTuples() != input->GetNumberOfCells())
-    {
-      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfTuples()
-                                       << " values for " << input->GetNumberOfCells() << " faces.");
-      return false;
-    }
-    if (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3)
-    {
-      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfComponents()
-                                       << " components; it needs 3 (red, green, blue) or 1 (grey).");
-      return false;
-    }
-    const vtkIdType bad = ReadChannels(array, *m.Values, m.Valid);
-    if (bad > 0)
-    {
-      vtkErrorMacro(<< m.Rule << ": " << bad << " of " << array->GetNumberOfTuples() << " faces of the cell array '"
-                    << name << "' have " << m.Bad << ".");
-      return false;
-    }
+    vtkErrorMacro(<< problem);
+    return false;
   }
   return true;
 }
@@ -407,12 +318,12 @@ int vtkVectorRadiositySolve::RequestData(
       return 1;
     }
     vtkCellData* cd = output->GetCellData();
-    cd->AddArray(ToCellArray(RadiosityArrayName(), solver.Radiosity));
-    cd->AddArray(ToCellArray(IrradianceArrayName(), solver.Irradiance));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
     if (this->TwoSided)
     {
-      cd->AddArray(ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
-      cd->AddArray(ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
     }
     // The ray-casting scene is built here, not by the solver; count it as setup.
     fcr::RadiosityStatistics s = solver.Statistics();

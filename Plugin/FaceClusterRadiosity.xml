@@ -374,5 +374,120 @@
         <ShowInMenu category="Radiosity"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="RadiosityReference" class="vtkRadiosityReference" label="Radiosity Reference">
+      <Documentation
+        long_help="Monte Carlo reference radiosity of every face, with its standard error, to check other results against."
+        short_help="Monte Carlo reference radiosity.">
+        Estimates the radiosity of every face without bias by tracing paths, so that the result of Vector
+        Radiosity Solve (or any other) can be checked face by face. Each path starts at a uniform point of the
+        face, bounces in cosine-weighted directions, and at every point it reaches draws one point on the
+        emitters (by emitted power) with a shadow ray for the direct light; Russian roulette ends paths
+        without bias. The input is any surface mesh with per-face reflectance (each channel in [0, 1)) and
+        emission (W per unit area), 3 components or 1 for grey; no hierarchy is needed, polygons are
+        triangulated. The output is the mesh with the cell arrays Radiosity and Irradiance (as Vector
+        Radiosity Solve names them) and RadiosityStandardError (with the Back arrays when two-sided), and the
+        field arrays RadiosityReferencePaths, RadiosityReferenceRays and RadiosityReferenceSeconds. Cost:
+        Paths Per Face paths per face; the standard error falls as one over the square root of it.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_cell_arrays" attribute_type="cell"/>
+        <Documentation>
+          A surface mesh with the cell arrays of reflectance and emission (the input of Face Cluster
+          Hierarchy, or the output of Vector Radiosity Solve, whose results are then replaced).
+        </Documentation>
+      </InputProperty>
+      <StringVectorProperty name="ReflectanceArray" label="Reflectance" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;1;Reflectance"
+        default_values_delimiter=";" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The cell array of diffuse reflectance: 3 components (red, green, blue) or 1 (grey), each in
+          [0, 1). Values of 1 or more, below 0 or NaN are refused with the number of faces that have them.
+        </Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="EmissionArray" label="Emission" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="1;0;0;1;Emission"
+        default_values_delimiter=";" animateable="0">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>
+          The cell array of emission, the radiant exitance of each face in W per unit area: 3 components
+          (red, green, blue) or 1 (grey), at least 0. Negative, NaN or infinite values are refused; when no
+          face emits the radiosity is zero (with a warning).
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="PathsPerFace" command="SetPathsPerFace" number_of_elements="1" default_values="256">
+        <IntRangeDomain name="range" min="2"/>
+        <Documentation>
+          Paths started on every face (and on every back side when two-sided). The standard error falls as
+          one over its square root; the time grows in proportion to it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TwoSided" command="SetTwoSided" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Faces emit and reflect on both sides, and the output gains RadiosityBack, IrradianceBack and
+          RadiosityBackStandardError. Off: faces act only on the side their normal (right-hand vertex order)
+          points to, and a path that meets the back of a face finds black.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="RouletteDepth" command="SetRouletteDepth" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Reflections every path takes before Russian roulette may end it. After that a path goes on with
+          probability equal to the largest channel of the reflectance it meets, and weighs that much more:
+          the mean stays the same, only the spread changes.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumDepth" command="SetMaximumDepth" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Bounces per path at most; 0 for no limit (unbiased). A limit d leaves out the light that arrives
+          after more than d reflections, a bias below the largest reflectance to the power d.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Threads tracing paths; 0 uses one per core. The result is the same for any number of threads.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1999" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Seed of the random paths; every face draws from its own stream seeded from the seed and the face,
+          so the same seed gives the same result bit for bit, and another seed an independent estimate.
+        </Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Materials">
+        <Property name="ReflectanceArray"/>
+        <Property name="EmissionArray"/>
+        <Property name="TwoSided"/>
+      </PropertyGroup>
+      <PropertyGroup label="Paths">
+        <Property name="PathsPerFace"/>
+        <Property name="RouletteDepth"/>
+        <Property name="MaximumDepth"/>
+        <Property name="NumberOfThreads"/>
+        <Property name="Seed"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Radiosity"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -5,6 +5,7 @@ set(fcr_python_files
   fcr/cli.py
   fcr/files.py
   fcr/messages.py
+  fcr/metrics.py
   fcr/progress.py
   fcr/rendering.py)
 set(fcr_python_outputs)

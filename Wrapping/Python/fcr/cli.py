@@ -297,6 +297,10 @@ def build_parser():
                        help=f"seed of the sample patterns (default {solver_defaults.GetSeed()})")
     _add_hierarchy_options(solve, hierarchy_defaults)
     solve.set_defaults(run=_solve)
+
+    from .metrics import add_compare_command
+
+    add_compare_command(commands)
     return parser
 
 

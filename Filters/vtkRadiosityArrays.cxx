@@ -1,0 +1,120 @@
+#include "vtkRadiosityArrays.h"
+
+#include "vtkSelectedCellArray.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkPolyData.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace
+{
+/// Whether one channel value of a material is acceptable (NaN never is).
+using ChannelCheck = bool (*)(double);
+bool ValidReflectance(double v)
+{
+  return v >= 0.0 && v < 1.0;
+}
+bool ValidEmission(double v)
+{
+  return v >= 0.0 && std::isfinite(v);
+}
+
+/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
+/// with a channel that fails `valid`.
+vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
+{
+  const vtkIdType faces = array->GetNumberOfTuples();
+  const int components = array->GetNumberOfComponents();
+  values.resize(faces);
+  vtkIdType bad = 0;
+  for (vtkIdType f = 0; f < faces; ++f)
+  {
+    bool ok = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double v = array->GetComponent(f, components == 3 ? c : 0);
+      values[f][c] = v;
+      ok = ok && valid(v);
+    }
+    bad += ok ? 0 : 1;
+  }
+  return bad;
+}
+} // namespace
+
+namespace vtkRadiosityArrays
+{
+bool ReadMaterials(vtkAlgorithm* algorithm, vtkPolyData* input, fcr::SurfaceMaterials& materials, std::string& problem)
+{
+  struct Material
+  {
+    int ArrayIndex;
+    const char* Default;
+    const char* Role;
+    fcr::LargeVector<fcr::Vector3>* Values;
+    ChannelCheck Valid;
+    const char* Rule;
+    const char* Bad;
+  };
+  const Material wanted[2] = {
+    { 0, "Reflectance", "diffuse reflectance", &materials.Reflectance, ValidReflectance,
+      "Reflectance must be below 1 (no surface reflects more light than it receives) and at least 0",
+      "a channel outside [0, 1) or NaN" },
+    { 1, "Emission", "emission", &materials.Emission, ValidEmission, "Emission must be finite and at least 0",
+      "a negative, NaN or infinite channel" }
+  };
+  std::ostringstream text;
+  for (const Material& m : wanted)
+  {
+    std::string name;
+    vtkDataArray* array = vtkSelectedCellArray::Get(algorithm, m.ArrayIndex, input, m.Default, name);
+    if (!array)
+    {
+      text << "The input has no cell array '" << name << "' (" << m.Role
+           << ", 1 or 3 components per face); add it or select another.";
+    }
+    else if (array->GetNumberOfTuples() != input->GetNumberOfCells())
+    {
+      text << "The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfTuples() << " values for "
+           << input->GetNumberOfCells() << " faces.";
+    }
+    else if (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3)
+    {
+      text << "The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfComponents()
+           << " components; it needs 3 (red, green, blue) or 1 (grey).";
+    }
+    else
+    {
+      const vtkIdType bad = ReadChannels(array, *m.Values, m.Valid);
+      if (bad > 0)
+      {
+        text << m.Rule << ": " << bad << " of " << array->GetNumberOfTuples() << " faces of the cell array '" << name
+             << "' have " << m.Bad << ".";
+      }
+    }
+    if (!text.str().empty())
+    {
+      problem = text.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkDoubleArray> ToCellArray(const char* name, const fcr::LargeVector<fcr::Vector3>& values)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  if (!values.empty())
+  {
+    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(fcr::Vector3));
+  }
+  return array;
+}
+}
