@@ -120,6 +120,7 @@ RayHit EmbreeRayCaster::ClosestHit(const Vector3& origin, const Vector3& directi
     query.ray.tfar = std::isfinite(far) ? static_cast<float>(far) : std::numeric_limits<float>::infinity();
     query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     query.hit.primID = RTC_INVALID_GEOMETRY_ID;
+    query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(this->Impl->Handle, &context, &query);
     if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID)
     {
