@@ -78,3 +78,10 @@ target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURC
 target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::FiltersCore VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
+
+# The Cornell box measurement of the Monte Carlo reference (run by hand, see
+# Documentation/reference.md), and its smoke run.
+add_test(NAME Benchmark.ReferenceCornellBoxSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/reference_cornell_box.py"
+    --paths 2,4 --out "${CMAKE_CURRENT_BINARY_DIR}/ReferenceCornellBoxSmoke")
+set_tests_properties(Benchmark.ReferenceCornellBoxSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}")

@@ -35,7 +35,8 @@ namespace fcr
 
 struct ReferenceSettings
 {
-  /// Paths started on each face (per side when TwoSided).
+  /// Paths started on each face (per side when TwoSided); at least 2 for a standard error
+  /// (with 1 it is reported as 0).
   int PathsPerFace = 256;
   /// Reflections every path takes (unless it leaves the scene) before Russian roulette may end it.
   int RouletteDepth = 3;

@@ -78,13 +78,19 @@ def main():
               f"{r['solver_l1']:.4f} ({r['noise_l1']:.4f}) | {r['solver_l2']:.4f} ({r['noise_l2']:.4f}) | "
               f"{r['solver_l1_walls']:.4f} ({r['noise_l1_walls']:.4f}) | "
               f"{r['solver_l2_walls']:.4f} ({r['noise_l2_walls']:.4f}) |")
+    # What a smoke run checks: errors fall with more paths, and the solve is not far off.
+    errors = [r["relative_standard_error"] for r in rows]
+    if not all(0.0 < b < a for a, b in zip(errors, errors[1:])) or not rows[-1]["solver_l1_walls"] < 0.5:
+        print("error: the standard error does not fall with the paths, or the solver is more than 50% off")
+        return 1
     # Two references against the best: their difference is noise only, of the size predicted.
     best = max(outputs)
     for paths, out in sorted(outputs.items()):
         if paths != best:
             e = metrics.radiosity_errors(out, outputs[best])
             print(f"reference at {paths} against the one at {best}: L1 {e.l1:.4f}, L2 {e.l2:.4f}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
