@@ -1,10 +1,13 @@
-"""/usr/bin/python3 Testing/Benchmarks/reference_cornell_box.py [--paths 64,256,1024,4096] [--out DIR]
+"""/usr/bin/python3 Testing/Benchmarks/reference_cornell_box.py [--paths 64,256,1024,4096] [--out DIR] [--png]
 
 The Monte Carlo reference on the Cornell box (Data/cornell_box.vtp) at several path counts per
 face: seconds, rays, and the mean standard error relative to the mean radiosity; then the error
 of the solver's default result (as `python3 -m fcr solve` computes it) against the reference
 with the most paths, next to that reference's own noise. Prints a Markdown table and writes
-reference-cornell-box.csv (Documentation/reference.md quotes a run). PYTHONPATH=build/python.
+reference-cornell-box.csv (Documentation/reference.md quotes a run). With --png (needs an X
+server: xvfb-run -a), also pictures of the solve and of each reference from the Cornell box camera
+at the exposure of the reference with the most paths, and their RMSE and PSNR against that one's.
+PYTHONPATH=build/python.
 """
 import argparse
 import csv
@@ -31,11 +34,29 @@ def reference(mesh, paths, threads):
     return r.GetOutput()
 
 
+def compare_pictures(solve, outputs, out):
+    from fcr import rendering
+
+    best = max(outputs)
+    exposure = rendering.radiosity_exposure(outputs[best])
+    pictures = {}
+    for name, mesh in [("solve", solve)] + [(f"reference_{p}", m) for p, m in sorted(outputs.items())]:
+        pictures[name] = os.path.join(out, f"cornell_box_{name}.png")
+        rendering.save_png(rendering.radiosity_scene(mesh, rendering.CORNELL_BOX_CAMERA, exposure=exposure),
+                           pictures[name])
+    for name, path in pictures.items():
+        if name != f"reference_{best}":
+            e = metrics.image_errors(path, pictures[f"reference_{best}"])
+            print(f"picture of the {name} against the reference at {best} (exposure {exposure:.4g}): "
+                  f"RMSE {e.rmse:.2f} of 255, PSNR {e.psnr:.2f} dB")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--paths", default="64,256,1024,4096")
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--out", default=".")
+    parser.add_argument("--png", action="store_true", help="also compare pictures (needs an X server)")
     args = parser.parse_args()
     mesh_file = os.path.join(SOURCE, "Data", "cornell_box.vtp")
     mesh = files.read_mesh(mesh_file)
@@ -78,6 +99,8 @@ def main():
               f"{r['solver_l1']:.4f} ({r['noise_l1']:.4f}) | {r['solver_l2']:.4f} ({r['noise_l2']:.4f}) | "
               f"{r['solver_l1_walls']:.4f} ({r['noise_l1_walls']:.4f}) | "
               f"{r['solver_l2_walls']:.4f} ({r['noise_l2_walls']:.4f}) |")
+    if args.png:
+        compare_pictures(solve, outputs, args.out)
     # What a smoke run checks: errors fall with more paths, and the solve is not far off.
     errors = [r["relative_standard_error"] for r in rows]
     if not all(0.0 < b < a for a, b in zip(errors, errors[1:])) or not rows[-1]["solver_l1_walls"] < 0.5:
