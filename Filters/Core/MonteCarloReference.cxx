@@ -202,7 +202,9 @@ bool MonteCarloReference::Run(const Progress& progress)
     high = high.cwiseMax(p);
     largest = std::max(largest, p.cwiseAbs().maxCoeff());
   }
-  scene.Lift = faces > 0 ? 1e-5 * std::max(largest, (high - low).norm()) : 0.0;
+  // 1e-5 of the scene's size, but at least about 64 float steps at its largest coordinate
+  // (a small scene far from the origin).
+  scene.Lift = faces > 0 ? std::max(1e-5 * (high - low).norm(), 4e-6 * largest) : 0.0;
 
   // Tasks are (face, side) pairs, both sides of a face next to each other. They run in blocks
   // so that progress and abort are handled between blocks, from this thread; inside a block
