@@ -13,6 +13,8 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.cxx"
     "${fcr_filters_dir}/vtkMuseumScene.cxx"
     "${fcr_filters_dir}/vtkPolyDataTriangles.cxx"
+    "${fcr_filters_dir}/vtkRadiosityArrays.cxx"
+    "${fcr_filters_dir}/vtkRadiosityReference.cxx"
     "${fcr_filters_dir}/vtkRadiositySceneSource.cxx"
     "${fcr_filters_dir}/vtkRadiosityToPoints.cxx"
     "${fcr_filters_dir}/vtkSelectedCellArray.cxx"
@@ -20,6 +22,7 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${CMAKE_CURRENT_BINARY_DIR}/BunnyData.cxx"
   HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchy.h"
+    "${fcr_filters_dir}/vtkRadiosityReference.h"
     "${fcr_filters_dir}/vtkRadiositySceneSource.h"
     "${fcr_filters_dir}/vtkRadiosityToPoints.h"
     "${fcr_filters_dir}/vtkVectorRadiositySolve.h"
@@ -27,6 +30,7 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"
     "${fcr_filters_dir}/vtkMuseumScene.h"
     "${fcr_filters_dir}/vtkPolyDataTriangles.h"
+    "${fcr_filters_dir}/vtkRadiosityArrays.h"
     "${fcr_filters_dir}/vtkSelectedCellArray.h")
 vtk_module_include(FaceClusterRadiosity::Filters
   PUBLIC "$<BUILD_INTERFACE:${fcr_filters_dir}>")

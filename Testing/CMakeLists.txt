@@ -12,6 +12,7 @@ add_executable(fcrCoreTests
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
   Core/TestMuseumScene.cxx
+  Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
   Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
@@ -29,7 +30,8 @@ set(fcr_python_env
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
-    TestClusterImage TestRefinedMesh TestRadiosityImages)
+    TestClusterImage TestRefinedMesh TestRadiosityImages
+    TestRadiosityReference TestMetrics)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -54,6 +56,15 @@ add_test(NAME ParaView.TestSceneSourceProxy
 set_tests_properties(ParaView.TestSceneSourceProxy PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: the Monte Carlo reference's proxy (building its scene with Python/meshes.py).
+add_test(NAME ParaView.TestReferenceProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestReferenceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestReferenceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
 # ParaView: the whole pipeline written as a pvpython script, no filter updated before the next.
@@ -98,7 +109,7 @@ set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300)
 add_executable(BenchmarkSolver Benchmarks/BenchmarkSolver.cxx "${CMAKE_SOURCE_DIR}/Filters/vtkPolyDataTriangles.cxx")
 target_include_directories(BenchmarkSolver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_SOURCE_DIR}/Filters")
 target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
-target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::FiltersCore VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
 
@@ -162,3 +173,10 @@ foreach (mode IN ITEMS Pipeline State)
     PASS_REGULAR_EXPRESSION "GUI Cornell box \\(${fcr_gui_mode}\\)"
     FAIL_REGULAR_EXPRESSION "Traceback;FAILED;ERROR: ;ERR\\|")
 endforeach ()
+
+# The Cornell box measurement of the Monte Carlo reference (run by hand, see
+# Documentation/reference.md), and its smoke run.
+add_test(NAME Benchmark.ReferenceCornellBoxSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/reference_cornell_box.py"
+    --paths 2,4 --out "${CMAKE_CURRENT_BINARY_DIR}/ReferenceCornellBoxSmoke")
+set_tests_properties(Benchmark.ReferenceCornellBoxSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}")

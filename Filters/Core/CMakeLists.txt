@@ -7,10 +7,12 @@ add_library(fcrCore STATIC
   CubeSphere.cxx
   DualGraph.cxx
   EmbreeRayCaster.cxx
+  EmitterSampler.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
   FurnaceSphereScene.cxx
   LinkEstimator.cxx
+  MonteCarloReference.cxx
   MuseumScene.cxx
   OrientedBox.cxx
   PebblePileScene.cxx

@@ -8,6 +8,7 @@ set(fcr_python_files
   fcr/gltf.py
   fcr/materials.py
   fcr/messages.py
+  fcr/metrics.py
   fcr/progress.py
   fcr/rendering.py
   fcr/scenes.py)

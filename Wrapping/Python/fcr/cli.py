@@ -384,6 +384,10 @@ def build_parser():
     from . import scenes
 
     scenes.add_command(commands)
+
+    from .metrics import add_compare_command
+
+    add_compare_command(commands)
     return parser
 
 
