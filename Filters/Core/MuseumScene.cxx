@@ -61,16 +61,19 @@ SceneMesh MakeMuseumRoom(double shellFaces, double lightFaces)
 {
   SceneMesh scene;
   const double L = Length, D = Depth, H = Height;
+  // The walls reach below the stone floor's deepest joint (1 cm), so no gap opens at their foot
+  // where the floor dips.
+  const double B = -0.02;
   // Faces per unit area alike on every wall and the ceiling.
   const double shellArea = 2 * (L + D) * H + L * D;
   auto share = [&](double area) { return std::max(2.0, shellFaces * area / shellArea); };
-  AddWall(scene, { Vector3(0, 0, D), Vector3(L, 0, D), Vector3(L, H, D), Vector3(0, H, D) }, share(L * H),
+  AddWall(scene, { Vector3(0, B, D), Vector3(L, B, D), Vector3(L, H, D), Vector3(0, H, D) }, share(L * H),
     Grey(0.75f, 0.72f, 0.66f), "back wall", -Vector3::UnitZ());
-  AddWall(scene, { Vector3(L, 0, 0), Vector3(0, 0, 0), Vector3(0, H, 0), Vector3(L, H, 0) }, share(L * H),
+  AddWall(scene, { Vector3(L, B, 0), Vector3(0, B, 0), Vector3(0, H, 0), Vector3(L, H, 0) }, share(L * H),
     Grey(0.72f, 0.72f, 0.72f), "front wall", Vector3::UnitZ());
-  AddWall(scene, { Vector3(0, 0, 0), Vector3(0, 0, D), Vector3(0, H, D), Vector3(0, H, 0) }, share(D * H),
+  AddWall(scene, { Vector3(0, B, 0), Vector3(0, B, D), Vector3(0, H, D), Vector3(0, H, 0) }, share(D * H),
     Grey(0.62f, 0.20f, 0.14f), "red wall", Vector3::UnitX());
-  AddWall(scene, { Vector3(L, 0, D), Vector3(L, 0, 0), Vector3(L, H, 0), Vector3(L, H, D) }, share(D * H),
+  AddWall(scene, { Vector3(L, B, D), Vector3(L, B, 0), Vector3(L, H, 0), Vector3(L, H, D) }, share(D * H),
     Grey(0.16f, 0.38f, 0.44f), "blue wall", -Vector3::UnitX());
   AddWall(scene, { Vector3(0, H, 0), Vector3(0, H, D), Vector3(L, H, D), Vector3(L, H, 0) }, share(L * D),
     Grey(0.78f, 0.78f, 0.76f), "ceiling", -Vector3::UnitY());

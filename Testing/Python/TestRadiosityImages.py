@@ -7,6 +7,9 @@ Testing/Data/Baseline/ that were looked at before they were committed:
 - CornellBoxRefined.png: the same box with one pair of triangles per quad
   (Data/cornell_box_coarse.vtp), drawn as the solver's refined mesh (vtkRadiosityToPoints with
   RefinedMesh on): the blocks' shadows inside the floor's two triangles, no cracks.
+- MuseumPoints.png: the museum scene of vtkRadiositySceneSource at 10k faces (Data/museum_10k.vtp):
+  skylight, a lamp, the red wall bleeding onto the floor, the podium and a bunny, the flagstones'
+  shades; no dark seams at the walls' feet.
 
 Needs an X server (ctest runs under xvfb-run). `--write-baselines DIR` writes the pictures there
 instead, to be looked at before they replace the baselines."""
@@ -41,13 +44,18 @@ def lit_points(name, **point_properties):
     return filt.GetOutput()
 
 
-def window(points):
-    return rendering.point_colour_scene(points, rendering.CORNELL_BOX_CAMERA, size=SIZE)
+def window(points, camera=rendering.CORNELL_BOX_CAMERA):
+    return rendering.point_colour_scene(points, camera, size=SIZE)
+
+
+# The museum seen from its front right corner (as Documentation/images/museum.png).
+MUSEUM_CAMERA = rendering.Camera((11.0, 2.3, 0.4), (-4.8, -1.5, 4.2), (0.0, 1.0, 0.0), 65.0)
 
 
 PICTURES = {
     "CornellBoxPoints.png": lambda: window(lit_points("cornell_box.vtp")),
     "CornellBoxRefined.png": lambda: window(lit_points("cornell_box_coarse.vtp", RefinedMesh=True)),
+    "MuseumPoints.png": lambda: window(lit_points("museum_10k.vtp"), MUSEUM_CAMERA),
 }
 
 
@@ -79,6 +87,9 @@ class RadiosityImages(unittest.TestCase):
 
     def test_cornell_box_refined(self):
         self.check("CornellBoxRefined.png")
+
+    def test_museum_points(self):
+        self.check("MuseumPoints.png")
 
     def test_comparison_catches_the_unrefined_mesh(self):
         # Guard against a comparison that passes anything: the coarse box without its sub-faces.
