@@ -7,9 +7,9 @@ Testing/Data/Baseline/ that were looked at before they were committed:
 - CornellBoxRefined.png: the same box with one pair of triangles per quad
   (Data/cornell_box_coarse.vtp), drawn as the solver's refined mesh (vtkRadiosityToPoints with
   RefinedMesh on): the blocks' shadows inside the floor's two triangles, no cracks.
-- MuseumPoints.png: the museum scene of vtkRadiositySceneSource at 10k faces (Data/museum_10k.vtp):
-  skylight, a lamp, the red wall bleeding onto the floor, the podium and a bunny, the flagstones'
-  shades; no dark seams at the walls' feet.
+- MuseumPoints.png: the finely tessellated object scene, the museum of vtkRadiositySceneSource at
+  100k faces (subdivided bunnies, a polygonised podium, a displaced stone floor): skylight, a lamp,
+  the red wall bleeding onto the floor, the flagstones' shades; no dark seams at the walls' feet.
 
 Needs an X server (ctest runs under xvfb-run). `--write-baselines DIR` writes the pictures there
 instead, to be looked at before they replace the baselines."""
@@ -36,7 +36,14 @@ SIZE = (400, 400)
 
 
 def lit_points(name, **point_properties):
-    mesh = meshes.read_vtp(os.path.join(meshes.DATA, name))
+    if isinstance(name, str):
+        mesh = meshes.read_vtp(os.path.join(meshes.DATA, name))
+    else:  # a scene of vtkRadiositySceneSource: (name, faces)
+        from fcr.scenes import make_scene
+
+        source = make_scene(name[0], faces=name[1])
+        source.Update()
+        mesh = source.GetOutput()
     solver, messages = solve(with_hierarchy(mesh), **point_properties.pop("solver", {}))
     assert not messages.errors, messages.errors
     filt, messages = to_points(solver.GetOutput(), **point_properties)
@@ -55,7 +62,7 @@ MUSEUM_CAMERA = rendering.Camera((11.0, 2.3, 0.4), (-4.8, -1.5, 4.2), (0.0, 1.0,
 PICTURES = {
     "CornellBoxPoints.png": lambda: window(lit_points("cornell_box.vtp")),
     "CornellBoxRefined.png": lambda: window(lit_points("cornell_box_coarse.vtp", RefinedMesh=True)),
-    "MuseumPoints.png": lambda: window(lit_points("museum_10k.vtp"), MUSEUM_CAMERA),
+    "MuseumPoints.png": lambda: window(lit_points(("museum", 100_000)), MUSEUM_CAMERA),
 }
 
 
