@@ -15,12 +15,12 @@ import os
 import paraview.simple
 from paraview.simple import *  # noqa: F401,F403
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkTestingRendering import vtkTesting
 
-# As in Testing/Python/TestClusterImage.py: vtkTesting's error (vtkImageDifference summed over the
-# image after its small-shift search) is 0 for identical renderings; VTK's default threshold 10
-# tolerates rasterisation noise.
-THRESHOLD = 10.0
+# As in Testing/Python/images.py (lit_image_error): vtkImageDifference's thresholded error with a
+# per-pixel threshold of 8 (summed over R, G, B) and one-pixel shifts forgiven; 0 for identical
+# renderings. vtkTesting's own threshold of 105 per pixel passes smooth changes of the lighting.
+PIXEL_THRESHOLD = 8
+THRESHOLD = 1.0
 SIZE = [400, 400]
 # The published Cornell box camera (fcr.rendering.CORNELL_BOX_CAMERA): eye at (278, 273, -800) mm
 # looking along +z, a 35 mm lens on 25 mm film (39.3 degrees vertical).
@@ -103,13 +103,23 @@ if os.environ.get("FCR_WRITE_STATE"):
 
 
 def image_error(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    testing = vtkTesting()
-    for argument in ("-V", baseline, "-T", output):
-        testing.AddArgument(argument)
-    result = testing.RegressionTest(reader, THRESHOLD)
-    return result == vtkTesting.PASSED, testing.GetImageDifference()
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+
+    images = []
+    for png in (path, baseline):
+        reader = vtkPNGReader()
+        reader.SetFileName(png)
+        reader.Update()
+        images.append(reader.GetOutput())
+    difference = vtkImageDifference()
+    difference.SetInputData(images[0])
+    difference.SetImageData(images[1])
+    difference.SetThreshold(PIXEL_THRESHOLD)
+    difference.AllowShiftOn()
+    difference.AveragingOff()
+    difference.Update()
+    error = difference.GetThresholdedError()
+    return error <= THRESHOLD, error
 
 
 passed, error = image_error(screenshot)
