@@ -1,5 +1,6 @@
 #include "vtkFaceClusterHierarchyArrays.h"
 
+#include "FaceClusterTreeDecoding.h"
 #include "LargeArray.h"
 
 #include "vtkDoubleArray.h"
@@ -10,14 +11,17 @@
 #include "vtkTypeUInt64Array.h"
 
 #include <cstring>
+#include <limits>
+#include <type_traits>
+#include <vector>
 #include <sstream>
 
 namespace vtkFaceClusterHierarchyArrays
 {
 namespace
 {
-constexpr int TopologyComponents = 5; // parent, first child, second child, face begin, face end
-constexpr int BoxComponents = 15;     // center (3), axes as columns (9), half extents (3)
+using fcr::BoxComponents;
+using fcr::TopologyComponents;
 
 const char* const AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
   NormalSumName, CentroidName, BoxName, MergeCostName };
@@ -62,6 +66,81 @@ ArrayT* Find(vtkFieldData* fd, const char* name, int components, vtkIdType tuple
     return nullptr;
   }
   return array;
+}
+/// An integer array's values as int64: the array's own memory when it is vtkIdType (64-bit
+/// here), else a converted copy.
+struct IntegerValues
+{
+  std::vector<std::int64_t> Copy;
+  fcr::ValueSpan<std::int64_t> Values;
+  std::uint64_t Checksum = 0; ///< the second value exactly, for the unsigned mesh checksum
+};
+
+template <typename T>
+bool FitsInt64(T value)
+{
+  return !std::is_unsigned<T>::value ||
+    static_cast<std::uint64_t>(value) <= static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max());
+}
+
+bool ReadIntegers(vtkFieldData* fd, const char* name, int components, IntegerValues& out, std::ostringstream& problem)
+{
+  vtkAbstractArray* found = fd->GetAbstractArray(name);
+  vtkDataArray* array = vtkDataArray::SafeDownCast(found);
+  if (!found)
+  {
+    problem << "the array " << name << " is missing";
+    return false;
+  }
+  const int type = found->GetDataType();
+  if (!array || type == VTK_FLOAT || type == VTK_DOUBLE || type == VTK_BIT)
+  {
+    problem << "the array " << name << " has type " << found->GetClassName() << ", expected an integer array";
+    return false;
+  }
+  if (array->GetNumberOfComponents() != components)
+  {
+    problem << "the array " << name << " has " << array->GetNumberOfComponents() << " components, expected "
+            << components;
+    return false;
+  }
+  const std::size_t size = static_cast<std::size_t>(array->GetNumberOfValues());
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "this VTK has 64-bit ids");
+  if (auto* ids = vtkIdTypeArray::FastDownCast(array))
+  {
+    out.Values = { reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)), size };
+    out.Checksum = size >= 2 ? static_cast<std::uint64_t>(out.Values.Data[1]) : 0;
+  }
+  else
+  {
+    out.Copy.resize(size);
+    switch (type)
+    {
+      vtkTemplateMacro(
+        {
+          const auto* values = static_cast<const VTK_TT*>(array->GetVoidPointer(0));
+          std::size_t beyond = 0;
+          for (std::size_t i = 0; i < size; ++i)
+          {
+            beyond += FitsInt64(values[i]) ? 0 : 1;
+            out.Copy[i] = static_cast<std::int64_t>(values[i]);
+          }
+          out.Checksum = size >= 2 ? static_cast<std::uint64_t>(values[1]) : 0;
+          // The mesh checksum is the one value that may use all 64 bits unsigned.
+          if (beyond > (std::strcmp(name, MeshName) == 0 && size >= 2 && !FitsInt64(values[1]) ? 1 : 0))
+          {
+            problem << "the array " << name << " has " << beyond << " of " << size
+                    << " values beyond the 64-bit signed range";
+            return false;
+          }
+        });
+      default:
+        problem << "the array " << name << " has type " << found->GetClassName() << ", expected an integer array";
+        return false;
+    }
+    out.Values = { out.Copy.data(), size };
+  }
+  return true;
 }
 } // namespace
 
@@ -137,70 +216,53 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
             << " field array); apply vtkFaceClusterHierarchy first";
     return fail();
   }
-  auto* version = Find<vtkIntArray>(fd, VersionName, 1, 1, problem);
-  if (!version)
+  // Ids may come back as 32- or 64-bit integers of any VTK array type (a file written elsewhere,
+  // an array made in numpy); geometry must be double, as written.
+  IntegerValues version, mesh, topology, order;
+  if (!ReadIntegers(fd, VersionName, 1, version, problem) || !ReadIntegers(fd, MeshName, 2, mesh, problem) ||
+    !ReadIntegers(fd, TopologyName, fcr::TopologyComponents, topology, problem) ||
+    !ReadIntegers(fd, FaceOrderName, 1, order, problem))
   {
     return fail();
   }
-  if (version->GetValue(0) != fcr::FaceClusterTree::Version)
+  if (version.Values.Size != 1 || mesh.Values.Size != 2)
   {
-    problem << "the hierarchy has version " << version->GetValue(0) << "; this build reads version "
-            << fcr::FaceClusterTree::Version << " (rebuild it with vtkFaceClusterHierarchy)";
+    problem << "the array " << (version.Values.Size != 1 ? VersionName : MeshName) << " has "
+            << (version.Values.Size != 1 ? version.Values.Size : mesh.Values.Size / 2) << " tuples, expected 1";
     return fail();
   }
-  auto* mesh = Find<vtkTypeUInt64Array>(fd, MeshName, 2, 1, problem);
-  auto* topology = mesh ? Find<vtkIdTypeArray>(fd, TopologyName, TopologyComponents, -1, problem) : nullptr;
-  if (!topology)
+  fcr::FaceClusterTreeArrays arrays;
+  arrays.Version = version.Values.Data[0];
+  arrays.FaceCount = static_cast<std::uint64_t>(mesh.Values.Data[0]);
+  arrays.MeshChecksum = mesh.Checksum;
+  arrays.Topology = topology.Values;
+  arrays.FaceOrder = order.Values;
+  const struct
   {
-    return fail();
-  }
-  const vtkIdType faces = static_cast<vtkIdType>(mesh->GetValue(0));
-  const vtkIdType n = topology->GetNumberOfTuples();
-  if (faces < 0 || n < faces || n > 2 * faces)
+    const char* Name;
+    int Components;
+    fcr::ValueSpan<double>* Values;
+  } reals[] = { { AreaName, 1, &arrays.Area }, { NormalSumName, 3, &arrays.NormalSum },
+    { CentroidName, 3, &arrays.Centroid }, { BoxName, fcr::BoxComponents, &arrays.Box },
+    { MergeCostName, 1, &arrays.MergeCost } };
+  for (const auto& real : reals)
   {
-    problem << "the hierarchy has " << n << " nodes for " << faces << " faces";
-    return fail();
-  }
-  auto* order = Find<vtkIdTypeArray>(fd, FaceOrderName, 1, faces, problem);
-  auto* area = order ? Find<vtkDoubleArray>(fd, AreaName, 1, n, problem) : nullptr;
-  auto* normalSum = area ? Find<vtkDoubleArray>(fd, NormalSumName, 3, n, problem) : nullptr;
-  auto* centroid = normalSum ? Find<vtkDoubleArray>(fd, CentroidName, 3, n, problem) : nullptr;
-  auto* box = centroid ? Find<vtkDoubleArray>(fd, BoxName, BoxComponents, n, problem) : nullptr;
-  auto* cost = box ? Find<vtkDoubleArray>(fd, MergeCostName, 1, n, problem) : nullptr;
-  if (!cost)
-  {
-    return fail();
-  }
-
-  tree.Resize(faces, n);
-  tree.MeshChecksum = mesh->GetValue(1);
-  const vtkIdType* t = topology->GetPointer(0);
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    tree.Parent[i] = t[5 * i + 0];
-    tree.FirstChild[i] = t[5 * i + 1];
-    tree.SecondChild[i] = t[5 * i + 2];
-    tree.FaceBegin[i] = t[5 * i + 3];
-    tree.FaceEnd[i] = t[5 * i + 4];
-    if (tree.Parent[i] == -1)
+    vtkDoubleArray* array = Find<vtkDoubleArray>(fd, real.Name, real.Components, -1, problem);
+    if (!array)
     {
-      tree.Roots.push_back(i);
+      return fail();
     }
+    *real.Values = { array->GetPointer(0), static_cast<std::size_t>(array->GetNumberOfValues()) };
   }
-  std::memcpy(tree.Area.data(), area->GetPointer(0), n * sizeof(double));
-  std::memcpy(tree.NormalSum.data(), normalSum->GetPointer(0), n * sizeof(fcr::Vector3));
-  std::memcpy(tree.Centroid.data(), centroid->GetPointer(0), n * sizeof(fcr::Vector3));
-  std::memcpy(tree.Box.data(), box->GetPointer(0), n * sizeof(fcr::OrientedBox));
-  std::memcpy(tree.MergeCost.data(), cost->GetPointer(0), n * sizeof(double));
-  std::copy(order->GetPointer(0), order->GetPointer(0) + faces, tree.FaceOrder.begin());
-  const std::string structural = tree.Validate();
-  if (!structural.empty())
+  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree);
+  if (!invalid.empty())
   {
-    problem << "the hierarchy arrays are inconsistent: " << structural;
+    problem << invalid;
     return fail();
   }
   return true;
 }
+
 bool DecodeForMesh(
   vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
 {
@@ -208,20 +270,10 @@ bool DecodeForMesh(
   {
     return false;
   }
-  std::ostringstream problem;
-  if (tree.FaceCount != mesh.FaceCount())
+  const std::string problem = fcr::CheckFaceClusterTreeMesh(tree, mesh);
+  if (!problem.empty())
   {
-    problem << "the hierarchy was built for " << tree.FaceCount << " faces but the mesh has " << mesh.FaceCount()
-            << " triangles";
-  }
-  else if (tree.MeshChecksum != fcr::MeshChecksum(mesh))
-  {
-    problem << "the mesh's points or triangles changed since the hierarchy was built (checksum "
-            << fcr::MeshChecksum(mesh) << ", hierarchy built for " << tree.MeshChecksum << ")";
-  }
-  if (!problem.str().empty())
-  {
-    problemText = problem.str() + "; rebuild it with vtkFaceClusterHierarchy";
+    problemText = problem + "; rebuild it with vtkFaceClusterHierarchy";
     tree = fcr::FaceClusterTree();
     return false;
   }

@@ -366,8 +366,12 @@ int vtkVectorRadiositySolve::RequestData(
   fcr::TriangleMesh mesh;
   fcr::FaceClusterTree tree;
   std::string problem;
-  if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem) ||
-    !vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
+  if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem))
+  {
+    vtkErrorMacro("The input cannot be solved: " << problem << ".");
+    return 0;
+  }
+  if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
   {
     vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
                   << "FaceClusterHierarchy to this mesh first, and solve its output.");

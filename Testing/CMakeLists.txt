@@ -10,11 +10,13 @@ add_executable(fcrCoreTests
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
+  Core/TestFaceClusterTreeDecoding.cxx
   Core/TestOrientedBox.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
   Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
+target_compile_definitions(fcrCoreTests PRIVATE "FCR_TESTING_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data\"")
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
 
 # VTK Python: Debian's /usr/bin/python3 imports the package fcr from the build tree.
@@ -22,7 +24,7 @@ set(fcr_python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
-foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
+foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine
     TestClusterImage)
   add_test(NAME Python.${test}

@@ -7,6 +7,7 @@ add_library(fcrCore STATIC
   EmbreeRayCaster.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
+  FaceClusterTreeDecoding.cxx
   LinkEstimator.cxx
   OrientedBox.cxx
   PointTriangleFormFactor.cxx

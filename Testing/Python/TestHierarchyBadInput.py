@@ -13,18 +13,35 @@ from fcr.messages import MessageCollector
 import meshes
 
 
-def run(mesh):
+ADDED = ("FaceClusterId", "FaceClusterHierarchyVersion", "FaceClusterHierarchyMesh", "FaceClusterHierarchyTopology",
+         "FaceClusterHierarchyFaceOrder", "FaceClusterHierarchyArea", "FaceClusterHierarchyNormalSum",
+         "FaceClusterHierarchyCentroid", "FaceClusterHierarchyBox", "FaceClusterHierarchyMergeCost")
+
+
+def run(mesh, **properties):
+    """Runs the filter; fails if it changed its input. Returns the output and the messages."""
+    before = meshes.snapshot(mesh)
     f = vtkFaceClusterHierarchy()
+    for name, value in properties.items():
+        getattr(f, "Set" + name)(value)
     f.SetInputData(mesh)
     messages = MessageCollector(f)
     with meshes.quiet_pipeline():
         f.Update()
+    changed = meshes.differences(before, mesh)
+    if changed:
+        raise AssertionError(f"the filter changed its input: {changed}")
     return f.GetOutput(), messages
 
 
 def topology_nodes(out):
     array = out.GetFieldData().GetArray("FaceClusterHierarchyTopology")
     return array.GetNumberOfTuples() if array else 0
+
+
+# The fin's face is refused by the manifold connectivity; its other two edges are free, so it
+# stays a tree of its own.
+NON_MANIFOLD_COUNTS = "1 faces do not fit a consistently oriented manifold"
 
 
 class BadInput(unittest.TestCase):
@@ -52,7 +69,7 @@ class BadInput(unittest.TestCase):
         self.assertIn("2 of 16 points have NaN or infinite coordinates", messages.errors[0])
         # The input passes through untouched.
         self.assertEqual(out.GetNumberOfCells(), 18)
-        self.assertIsNotNone(out.GetCellData().GetArray("Reflectance"))
+        self.assertEqual(meshes.differences(mesh, out), [])
 
     def test_zero_area_and_duplicate_faces_warn_and_still_build(self):
         mesh = meshes.grid(3)
@@ -96,6 +113,47 @@ class BadInput(unittest.TestCase):
         out, messages = run(mesh)
         self.assertEqual(len(messages.errors), 1)
         self.assertIn("1 of 9 triangles name points that do not exist", messages.errors[0])
+        self.assertEqual(meshes.differences(mesh, out), [])
+
+    def test_non_manifold_edge_warns_with_counts(self):
+        # A fin standing on the interior edge 0-4 of a 2 x 2 grid: three faces on one edge.
+        mesh = meshes.grid(2)
+        top = mesh.GetPoints().InsertNextPoint(0.5, 0.5, 1.0)
+        mesh.GetPolys().InsertNextCell(3, [0, 4, top])
+        meshes.add_cell_array(mesh, "Reflectance")
+        out, messages = run(mesh)
+        self.assertEqual(messages.errors, [])
+        self.assertEqual(len(messages.warnings), 1, messages.warnings)
+        self.assertIn("non-manifold edge incidences were ignored", messages.warnings[0])
+        self.assertIn(NON_MANIFOLD_COUNTS, messages.warnings[0])
+        self.assertIn("0 of them were joined", messages.warnings[0])
+        self.assertIn("1 non-manifold edge incidences were ignored", messages.warnings[0])
+        self.assertEqual(topology_nodes(out), 2 * 9 - 2)  # the grid's tree and the fin's
+        self.assertEqual(meshes.differences(mesh, out, ignore=ADDED), [])
+
+    def test_open_mesh_is_accepted_without_a_message(self):
+        # Open scenes are ordinary (a room without a ceiling, a single wall): no warning.
+        mesh = meshes.grid(4)
+        polys = vtkCellArray()
+        for cell in range(mesh.GetNumberOfCells()):
+            if cell not in (10, 11):  # a hole in the middle
+                ids = mesh.GetCell(cell).GetPointIds()
+                polys.InsertNextCell(3, [ids.GetId(i) for i in range(3)])
+        mesh.SetPolys(polys)
+        out, messages = run(mesh)
+        self.assertEqual((messages.errors, messages.warnings), ([], []))
+        self.assertEqual(topology_nodes(out), 2 * 30 - 1)
+
+    def test_32_and_64_bit_connectivity_give_the_same_hierarchy(self):
+        mesh64 = meshes.bunny()
+        mesh32 = meshes.snapshot(mesh64)
+        self.assertTrue(mesh32.GetPolys().ConvertTo32BitStorage())
+        self.assertFalse(mesh32.GetPolys().IsStorage64Bit())
+        out64, _ = run(mesh64)
+        out32, messages = run(mesh32)
+        self.assertEqual((messages.errors, messages.warnings), ([], []))
+        for name in ADDED:
+            self.assertEqual(meshes.differences(out64, out32, ignore=[n for n in ADDED if n != name] + ["polys"]), [])
 
     def test_million_faces_with_one_flipped(self):
         n = 708  # 2 n^2 = 1,002,528 triangles

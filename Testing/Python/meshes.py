@@ -146,3 +146,47 @@ def read_vtp(path):
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
+
+
+def snapshot(mesh):
+    """A deep copy of `mesh`, to compare with after a filter ran on it."""
+    copy = vtkPolyData()
+    copy.DeepCopy(mesh)
+    return copy
+
+
+def differences(before, after, ignore=()):
+    """What differs between two meshes: points, cells and the values of every point, cell and
+    field array (NaN equal to NaN); names in `ignore` are arrays a filter adds. Empty if none."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    found = []
+
+    def same(a, b):
+        a, b = np.asarray(a), np.asarray(b)
+        if a.shape != b.shape:
+            return False
+        if a.dtype.kind == "f":
+            return bool(np.array_equal(a, b, equal_nan=True))
+        return bool(np.array_equal(a, b))
+
+    if before.GetNumberOfPoints() != after.GetNumberOfPoints() or (
+            before.GetNumberOfPoints() and not same(vtk_to_numpy(before.GetPoints().GetData()),
+                                                    vtk_to_numpy(after.GetPoints().GetData()))):
+        found.append("points")
+    for kind in ("Verts", "Lines", "Polys", "Strips"):
+        a, b = getattr(before, "Get" + kind)(), getattr(after, "Get" + kind)()
+        if a.GetNumberOfCells() != b.GetNumberOfCells() or (a.GetNumberOfCells() and not (
+                same(vtk_to_numpy(a.GetConnectivityArray()), vtk_to_numpy(b.GetConnectivityArray())) and
+                same(vtk_to_numpy(a.GetOffsetsArray()), vtk_to_numpy(b.GetOffsetsArray())))):
+            found.append(kind.lower())
+    for where in ("PointData", "CellData", "FieldData"):
+        da, db = getattr(before, "Get" + where)(), getattr(after, "Get" + where)()
+        names = {da.GetAbstractArray(i).GetName() for i in range(da.GetNumberOfArrays())}
+        names |= {db.GetAbstractArray(i).GetName() for i in range(db.GetNumberOfArrays())}
+        for name in sorted(n for n in names if n not in ignore):
+            a, b = da.GetAbstractArray(name), db.GetAbstractArray(name)
+            if a is None or b is None or not same(vtk_to_numpy(a), vtk_to_numpy(b)):
+                found.append(f"{where} {name}")
+    return found

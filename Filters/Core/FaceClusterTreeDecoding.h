@@ -1,0 +1,53 @@
+#pragma once
+/// @file FaceClusterTreeDecoding.h
+/// @brief The face cluster hierarchy back from plain arrays (the layout of
+/// Documentation/hierarchy-arrays.md), checked so that nothing read from a file can crash,
+/// hang or mislead the code that uses the tree. No VTK types: the fuzz target links only this.
+
+#include "FaceClusterTree.h"
+#include "TriangleMesh.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace fcr
+{
+
+/// Values an array holds, as read; Size counts values, not tuples.
+template <typename T>
+struct ValueSpan
+{
+  const T* Data = nullptr;
+  std::size_t Size = 0;
+};
+
+/// The hierarchy's field arrays, flattened.
+struct FaceClusterTreeArrays
+{
+  std::int64_t Version = 0;
+  std::uint64_t FaceCount = 0;
+  std::uint64_t MeshChecksum = 0;
+  ValueSpan<std::int64_t> Topology; ///< 5 per node: parent, first child, second child, face begin, face end
+  ValueSpan<std::int64_t> FaceOrder; ///< 1 per face
+  ValueSpan<double> Area;           ///< 1 per node
+  ValueSpan<double> NormalSum;      ///< 3 per node
+  ValueSpan<double> Centroid;       ///< 3 per node
+  ValueSpan<double> Box;            ///< 15 per node: center, column-major axes, half extents
+  ValueSpan<double> MergeCost;      ///< 1 per node
+};
+
+constexpr int TopologyComponents = 5;
+constexpr int BoxComponents = 15;
+
+/// Restores `tree` from `arrays`. Returns an empty string on success; otherwise what is wrong
+/// (sizes, version, structure, or geometry that does not add up: a non-finite value, a
+/// negative area, a node's area, normal sum or centroid not its children's, axes that are not
+/// orthonormal, a box that does not contain its children's) and leaves `tree` empty.
+std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree);
+
+/// Checks a decoded tree against the mesh it claims to belong to: face count, checksum, and
+/// every leaf's area, centroid and box against its triangle. Empty when it fits.
+std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh);
+
+} // namespace fcr

@@ -1,0 +1,226 @@
+#include "FaceClusterBuilder.h"
+#include "FaceClusterTreeDecoding.h"
+#include "MeshFixtures.h"
+
+#include "../Fuzz/HierarchyFuzzInput.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+using namespace fcr;
+
+namespace
+{
+/// A built tree laid out as the field arrays store it.
+struct Flat
+{
+  std::vector<std::int64_t> Topology, FaceOrder;
+  std::vector<double> Area, NormalSum, Centroid, Box, MergeCost;
+  FaceClusterTreeArrays Arrays;
+
+  explicit Flat(const FaceClusterTree& tree)
+  {
+    for (Index i = 0; i < tree.NodeCount(); ++i)
+    {
+      this->Topology.insert(this->Topology.end(),
+        { tree.Parent[i], tree.FirstChild[i], tree.SecondChild[i], tree.FaceBegin[i], tree.FaceEnd[i] });
+      this->Area.push_back(tree.Area[i]);
+      this->MergeCost.push_back(tree.MergeCost[i]);
+      this->NormalSum.insert(this->NormalSum.end(), tree.NormalSum[i].data(), tree.NormalSum[i].data() + 3);
+      this->Centroid.insert(this->Centroid.end(), tree.Centroid[i].data(), tree.Centroid[i].data() + 3);
+      const double* box = reinterpret_cast<const double*>(&tree.Box[i]);
+      this->Box.insert(this->Box.end(), box, box + BoxComponents);
+    }
+    this->FaceOrder.assign(tree.FaceOrder.begin(), tree.FaceOrder.end());
+    this->Arrays.Version = FaceClusterTree::Version;
+    this->Arrays.FaceCount = static_cast<std::uint64_t>(tree.FaceCount);
+    this->Arrays.MeshChecksum = tree.MeshChecksum;
+  }
+
+  /// The arrays over the current values (call after every edit).
+  const FaceClusterTreeArrays& View()
+  {
+    this->Arrays.Topology = { this->Topology.data(), this->Topology.size() };
+    this->Arrays.FaceOrder = { this->FaceOrder.data(), this->FaceOrder.size() };
+    this->Arrays.Area = { this->Area.data(), this->Area.size() };
+    this->Arrays.NormalSum = { this->NormalSum.data(), this->NormalSum.size() };
+    this->Arrays.Centroid = { this->Centroid.data(), this->Centroid.size() };
+    this->Arrays.Box = { this->Box.data(), this->Box.size() };
+    this->Arrays.MergeCost = { this->MergeCost.data(), this->MergeCost.size() };
+    return this->Arrays;
+  }
+};
+
+FaceClusterTree Built(const TriangleMesh& mesh)
+{
+  const FaceClusterCost cost{ FaceClusterWeights() };
+  FaceClusterTree tree;
+  FaceClusterBuildReport report;
+  FaceClusterBuilder(cost).Build(mesh, tree, report);
+  return tree;
+}
+
+std::string Decoded(Flat& flat)
+{
+  FaceClusterTree tree;
+  const std::string problem = DecodeFaceClusterTree(flat.View(), tree);
+  EXPECT_EQ(problem.empty(), tree.NodeCount() > 0 || flat.Arrays.FaceCount == 0) << "the tree is emptied on refusal";
+  return problem;
+}
+
+bool Has(const std::string& text, const std::string& part)
+{
+  return text.find(part) != std::string::npos;
+}
+
+class FaceClusterTreeDecoding : public ::testing::Test
+{
+protected:
+  TriangleMesh Mesh = fixtures::Cube(3); // 108 faces, one tree
+  FaceClusterTree Tree = Built(Mesh);
+  Flat Arrays{ Tree };
+};
+} // namespace
+
+TEST_F(FaceClusterTreeDecoding, BuiltTreesComeBackIdentical)
+{
+  FaceClusterTree decoded;
+  ASSERT_EQ(DecodeFaceClusterTree(this->Arrays.View(), decoded), "");
+  EXPECT_EQ(decoded.Parent, this->Tree.Parent);
+  EXPECT_EQ(decoded.FaceOrder, this->Tree.FaceOrder);
+  EXPECT_EQ(decoded.Roots, this->Tree.Roots);
+  EXPECT_EQ(decoded.Area, this->Tree.Area);
+  EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, this->Mesh), "");
+
+  // Meshes with zero-area faces, several pieces and a torus pass the same checks.
+  TriangleMesh pieces = fixtures::Grid(4);
+  fixtures::Append(pieces, fixtures::BumpyTorus(12), Vector3(3, 0, 0));
+  pieces.Triangles.push_back({ 0, 1, 2 }); // collinear: zero area
+  pieces.Triangles.push_back({ 3, 3, 7 }); // a repeated vertex
+  const FaceClusterTree built = Built(pieces);
+  ASSERT_GT(built.Roots.size(), 2u);
+  Flat flat(built);
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded), "");
+  EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, pieces), "");
+}
+
+TEST_F(FaceClusterTreeDecoding, SizesAndVersionAreNamed)
+{
+  this->Arrays.Arrays.Version = 2;
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "version 2; this build reads version 1"));
+  this->Arrays.Arrays.Version = 1;
+
+  this->Arrays.Topology.pop_back();
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "FaceClusterHierarchyTopology has"));
+  this->Arrays.Topology.resize(this->Arrays.Topology.size() - 4); // one node fewer: truncated
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "FaceClusterHierarchyArea has 215 tuples of 1 components, expected 214"));
+
+  Flat flat(this->Tree);
+  flat.Box.resize(flat.Box.size() / 2);
+  EXPECT_TRUE(Has(Decoded(flat), "FaceClusterHierarchyBox has"));
+
+  flat = Flat(this->Tree);
+  flat.Arrays.FaceCount = std::numeric_limits<std::uint64_t>::max(); // no overflow on absurd counts
+  EXPECT_TRUE(Has(Decoded(flat), "215 nodes (FaceClusterHierarchyTopology) for 18446744073709551615 faces"));
+  flat.Arrays.FaceCount = 10;
+  EXPECT_TRUE(Has(Decoded(flat), "215 nodes (FaceClusterHierarchyTopology) for 10 faces"));
+}
+
+TEST_F(FaceClusterTreeDecoding, EditedStructureIsRefused)
+{
+  this->Arrays.Topology[5 * 3 + 0] = 1; // leaf 3's parent below it
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "node 3 has an invalid parent 1"));
+
+  Flat flat(this->Tree);
+  flat.Topology[5 * 200 + 3] = -7; // a face range starting before the first face
+  EXPECT_TRUE(Has(Decoded(flat), "node 200 has an invalid face range"));
+
+  flat = Flat(this->Tree);
+  std::swap(flat.FaceOrder[0], flat.FaceOrder[50]);
+  EXPECT_TRUE(Has(Decoded(flat), "is not face"));
+}
+
+TEST_F(FaceClusterTreeDecoding, EditedGeometryIsRefusedWithACount)
+{
+  this->Arrays.Area[150] *= 1.5;
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "2 of 215 nodes have an area that is not the sum of their children's"))
+    << "the node and its parent";
+
+  Flat flat(this->Tree);
+  flat.Centroid[3 * 120 + 1] = std::nan("");
+  flat.Box[15 * 7 + 12] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(Has(Decoded(flat), "2 of 215 nodes have a NaN or infinite value"));
+
+  flat = Flat(this->Tree);
+  flat.Area[4] = -flat.Area[4];
+  EXPECT_TRUE(Has(Decoded(flat), "1 of 215 nodes have a negative area"));
+
+  flat = Flat(this->Tree);
+  flat.Box[15 * 130 + 3] += 0.5; // an axis no longer unit length
+  EXPECT_TRUE(Has(Decoded(flat), "1 of 215 nodes have box axes that are not orthonormal"));
+
+  flat = Flat(this->Tree);
+  flat.Box[15 * 214 + 12] *= 0.5; // the root's box shrunk
+  EXPECT_TRUE(Has(Decoded(flat), "1 of 215 nodes have a box that does not contain their children's"));
+
+  flat = Flat(this->Tree);
+  flat.NormalSum[3 * 180 + 2] += 1.0;
+  EXPECT_TRUE(Has(Decoded(flat), "nodes have a normal sum that is not the sum of their children's"));
+
+  flat = Flat(this->Tree);
+  flat.Centroid[3 * 190] += 0.25;
+  EXPECT_TRUE(Has(Decoded(flat), "nodes have a centroid that is not their children's"));
+}
+
+TEST_F(FaceClusterTreeDecoding, LeavesAreCheckedAgainstTheMesh)
+{
+  // A leaf's box shrunk: its parent still contains it, so the tree is consistent in itself,
+  // but the box no longer holds the leaf's triangle.
+  FaceClusterTree edited = this->Tree;
+  edited.Box[9].HalfExtents *= 0.5;
+  Flat flat(edited);
+  FaceClusterTree decoded;
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded), "");
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, this->Mesh), "1 of 108 leaves do not match"));
+
+  TriangleMesh moved = this->Mesh;
+  moved.Points[0].x() += 1e-3;
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(this->Tree, moved), "changed since the hierarchy was built"));
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(this->Tree, fixtures::Grid(2)), "built for 108 faces but the mesh has 8"));
+}
+
+// Every committed fuzz input (the seed corpus and the inputs that once crashed the decoder)
+// decodes without crashing; run under the sanitizer build too. The seeds, hierarchies built by
+// vtkFaceClusterHierarchy, are accepted.
+TEST(FaceClusterTreeFuzzInputs, DecodeWithoutCrashing)
+{
+  namespace fs = std::filesystem;
+  const fs::path root = fs::path(FCR_TESTING_DATA_DIR) / "HierarchyFuzz";
+  int seeds = 0, accepted = 0, regressions = 0;
+  for (const char* folder : { "corpus", "regressions" })
+  {
+    if (!fs::exists(root / folder))
+    {
+      continue;
+    }
+    for (const auto& entry : fs::directory_iterator(root / folder))
+    {
+      std::ifstream file(entry.path(), std::ios::binary);
+      const std::vector<char> bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+      const bool ok =
+        fuzz::DecodeAndUse(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
+      const bool seed = std::string(folder) == "corpus";
+      seeds += seed ? 1 : 0;
+      regressions += seed ? 0 : 1;
+      accepted += seed && ok ? 1 : 0;
+    }
+  }
+  EXPECT_GE(seeds, 4);
+  EXPECT_EQ(accepted, seeds);
+  std::cout << seeds << " seeds, " << regressions << " regression inputs\n";
+}
