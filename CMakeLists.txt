@@ -16,6 +16,14 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}"
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 
 option(FCR_BUILD_TESTING "Build the tests and benchmarks" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer over the project's own code (ParaView's and
+# VTK's libraries stay uninstrumented). Meant for the core and its GoogleTests
+# (Utilities/run-sanitizer-tests.sh); see Documentation/bad-input.md for running more under it.
+option(FCR_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if (FCR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif ()
 
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager)
 find_package(VTK REQUIRED COMPONENTS

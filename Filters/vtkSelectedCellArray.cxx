@@ -23,12 +23,14 @@ vtkDataArray* vtkSelectedCellArray::Get(
       return array;
     }
   }
-  // ParaView leaves the selection's own index there ("0", "1") when it had no arrays to offer.
-  const bool placeholder = name.empty() || name == std::to_string(index);
-  if (placeholder && data && data->GetCellData()->GetArray(defaultName))
+  // ParaView leaves the selection's own index there ("0", "1") when it had no arrays to offer,
+  // and the domain's "None" entry when the input has none of the default name (the plugin asks
+  // for it so that ParaView does not select an unrelated array in its place).
+  const bool placeholder = name.empty() || name == std::to_string(index) || name == "None";
+  if (placeholder)
   {
     name = defaultName;
-    return data->GetCellData()->GetArray(defaultName);
+    return data ? data->GetCellData()->GetArray(defaultName) : nullptr;
   }
   return nullptr;
 }

@@ -4,7 +4,8 @@
  * fallback when nothing real was selected.
  *
  * A ParaView script that creates a filter before its input has been computed leaves the array
- * selection at a placeholder (the selection's index, "0" or "1", or empty; the array list is
+ * selection at a placeholder (the selection's index, "0" or "1", empty, or the domain's "None"
+ * entry when the input lacks the default name; the array list is
  * filled from computed data). Then
  * the default array ("Reflectance", "Radiosity", ...) is taken if the input has it, so scripts
  * work without updating each filter first; a real name that is missing stays an error.

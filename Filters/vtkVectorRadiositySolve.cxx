@@ -287,6 +287,7 @@ bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMate
     { 1, "Emission", "emission", &materials.Emission, ValidEmission, "Emission must be finite and at least 0",
       "a negative, NaN or infinite channel" }
   };
+  std::string reflectanceName;
   for (const Material& m : wanted)
   {
     std::string name;
@@ -297,6 +298,15 @@ bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMate
                                                      << ", 1 or 3 components per face); add it or select another.");
       return false;
     }
+    // ParaView selects the first cell array when the default is absent: a mesh without
+    // Emission would otherwise emit its reflectance.
+    if (m.ArrayIndex == 1 && name == reflectanceName)
+    {
+      vtkErrorMacro("The cell array '" << name << "' is selected as both reflectance and emission; add an "
+                                       << "'Emission' cell array or select another.");
+      return false;
+    }
+    reflectanceName = m.ArrayIndex == 0 ? name : reflectanceName;
     if (array->GetNumberOfTuples() != input->GetNumberOfCells())
     {
       vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfTuples()

@@ -136,7 +136,7 @@
       <StringVectorProperty name="ReflectanceArray" label="Reflectance" command="SetInputArrayToProcess"
         number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;1;Reflectance"
         default_values_delimiter=";" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>
@@ -149,7 +149,7 @@
       <StringVectorProperty name="EmissionArray" label="Emission" command="SetInputArrayToProcess"
         number_of_elements="5" element_types="0 0 0 0 2" default_values="1;0;0;1;Emission"
         default_values_delimiter=";" animateable="0">
-        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays">
+        <ArrayListDomain name="array_list" input_domain_name="input_cell_arrays" none_string="None">
           <RequiredProperties>
             <Property name="Input" function="Input"/>
           </RequiredProperties>

@@ -44,6 +44,15 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   # ParaView's own drivers fail a test on these lines; so do we.
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: bad input reaches the output window (caught there by the script) and passes through.
+add_test(NAME ParaView.TestBadInputProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestBadInputProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestBadInputProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
 # ParaView: the whole pipeline written as a pvpython script, no filter updated before the next.
 add_test(NAME ParaView.TestScriptPipeline
   COMMAND ParaView::pvbatch --force-offscreen-rendering
@@ -69,3 +78,22 @@ target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURC
 target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
+
+# The hierarchy decoding under libFuzzer: Testing/Fuzz is a project of its own built with clang
+# (the core's decoding files only), then fuzzed for a bounded time from the committed seeds.
+# New inputs go to the build tree; a crash writes its input there and fails the test.
+find_program(FCR_CLANGXX NAMES clang++ clang++-14)
+if (FCR_CLANGXX)
+  set(fcr_fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
+  add_test(NAME Fuzz.BuildHierarchyDecoding
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz" "${fcr_fuzz_dir}"
+      --build-generator "${CMAKE_GENERATOR}" --build-noclean
+      --build-options "-DCMAKE_CXX_COMPILER=${FCR_CLANGXX}" "-DEigen3_DIR=${Eigen3_DIR}")
+  set_tests_properties(Fuzz.BuildHierarchyDecoding PROPERTIES FIXTURES_SETUP fcr_fuzzer TIMEOUT 600)
+  file(MAKE_DIRECTORY "${fcr_fuzz_dir}/corpus")
+  add_test(NAME Fuzz.HierarchyDecoding
+    COMMAND "${fcr_fuzz_dir}/FuzzHierarchyDecoding" -max_total_time=20 -timeout=10 -rss_limit_mb=2048
+      -print_final_stats=1 "-artifact_prefix=${fcr_fuzz_dir}/" "${fcr_fuzz_dir}/corpus"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/corpus" "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/regressions")
+  set_tests_properties(Fuzz.HierarchyDecoding PROPERTIES FIXTURES_REQUIRED fcr_fuzzer TIMEOUT 120)
+endif ()

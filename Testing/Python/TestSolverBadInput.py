@@ -28,7 +28,14 @@ class BadInput(unittest.TestCase):
     def refused(self, mesh, *expected, **properties):
         """Runs the solver, checks for exactly one error holding every expected text and that the
         input passes through without results; returns the error."""
+        before = meshes.snapshot(mesh)
         solver, messages = solve(mesh, quiet=True, **properties)
+        self.assertEqual(meshes.differences(before, mesh), [], "the solver changed its input")
+        # Everything passes through but the results and statistics of an earlier solve.
+        fd = mesh.GetFieldData()
+        stale = [fd.GetAbstractArray(i).GetName() for i in range(fd.GetNumberOfArrays())]
+        stale = RESULTS + tuple(name for name in stale if name.startswith("RadiositySolve"))
+        self.assertEqual(meshes.differences(mesh, solver.GetOutput(), ignore=stale), [], "the input did not pass through")
         self.assertEqual(len(messages.errors), 1, messages.errors)
         for text in expected:
             self.assertIn(text, messages.errors[0])
@@ -66,6 +73,9 @@ class BadInput(unittest.TestCase):
         mesh = copy(self.sphere)
         mesh.GetCellData().RemoveArray("Reflectance")
         self.refused(mesh, "no cell array 'Reflectance'")
+
+    def test_one_array_as_reflectance_and_emission_is_refused(self):
+        self.refused(self.sphere, "'Reflectance' is selected as both reflectance and emission", arrays={1: "Reflectance"})
 
     def test_missing_selected_array_is_named(self):
         self.refused(self.sphere, "no cell array 'albedo'", arrays={0: "albedo"})
@@ -106,6 +116,40 @@ class BadInput(unittest.TestCase):
         rho.SetComponent(0, 2, math.nan)
         rho.SetComponent(1, 0, -0.1)
         self.refused(mesh, "Reflectance must be below 1", f"2 of {self.faces} faces")
+
+    def test_infinite_reflectance(self):
+        mesh = copy(self.sphere)
+        mesh.GetCellData().GetArray("Reflectance").SetComponent(7, 1, math.inf)
+        self.refused(mesh, "Reflectance must be below 1", f"1 of {self.faces} faces")
+
+    def test_nan_or_infinite_coordinates(self):
+        mesh = copy(self.sphere)
+        mesh.GetPoints().SetPoint(3, math.nan, 0.0, 0.0)
+        mesh.GetPoints().SetPoint(4, 0.0, 0.0, -math.inf)
+        points = mesh.GetNumberOfPoints()
+        self.refused(mesh, "The input cannot be solved", f"2 of {points} points have NaN or infinite coordinates")
+
+    def test_degenerate_and_duplicate_faces_solve_to_finite_values(self):
+        # The furnace sphere (B = 2 everywhere) with a face repeated and a face of zero area
+        # added: the hierarchy warns about both, the solver takes them and stays finite.
+        mesh = meshes.inward_sphere(30)
+        polys = mesh.GetPolys()
+        ids = mesh.GetCell(100).GetPointIds()
+        polys.InsertNextCell(3, [ids.GetId(0), ids.GetId(1), ids.GetId(2)])
+        polys.InsertNextCell(3, [ids.GetId(0), ids.GetId(0), ids.GetId(1)])
+        meshes.add_uniform_cell_array(mesh, "Reflectance", 0.5)
+        meshes.add_uniform_cell_array(mesh, "Emission", 1.0)
+        from pipelines import run as run_filter
+        from fcr import vtkFaceClusterHierarchy
+        hierarchy, warned = run_filter(vtkFaceClusterHierarchy(), mesh)
+        self.assertIn("1 of 842 faces have zero area", " ".join(warned.warnings))
+        self.assertIn("1 faces repeat the vertices of another face", " ".join(warned.warnings))
+        solver, messages = solve(hierarchy.GetOutput())
+        self.assertEqual(messages.errors, [])
+        radiosity = vtk_to_numpy(solver.GetOutput().GetCellData().GetArray("Radiosity"))
+        self.assertTrue(np.isfinite(radiosity).all())
+        # Away from the doubled face the furnace answer holds.
+        self.assertLess(np.abs(np.median(radiosity[:840], axis=0) - 2.0).max(), 0.02)
 
     def test_negative_nan_or_infinite_emission(self):
         mesh = copy(self.sphere)
