@@ -162,17 +162,34 @@ int vtkRadiosityToPoints::RequestData(
   if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem))
   {
     vtkErrorMacro("The input cannot be read as a triangle mesh: " << problem << ".");
+    output->ShallowCopy(original);
     return 0;
   }
   const vtkIdType faces = input->GetNumberOfCells();
+  if (cellRadiosity->GetNumberOfTuples() != faces)
+  {
+    vtkErrorMacro("The cell array '" << name << "' has " << cellRadiosity->GetNumberOfTuples() << " values for "
+                                     << faces << " faces.");
+    output->ShallowCopy(original);
+    return 0;
+  }
   const int components = cellRadiosity->GetNumberOfComponents();
   std::vector<fcr::Vector3> faceRadiosity(faces);
+  vtkIdType nonFinite = 0;
   for (vtkIdType f = 0; f < faces; ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
       faceRadiosity[f][c] = cellRadiosity->GetComponent(f, components == 3 ? c : 0);
     }
+    nonFinite += faceRadiosity[f].allFinite() ? 0 : 1;
+  }
+  if (nonFinite > 0)
+  {
+    vtkErrorMacro(<< nonFinite << " of " << faces << " faces of the cell array '" << name
+                  << "' have a NaN or infinite value; there is no colour for them.");
+    output->ShallowCopy(original);
+    return 0;
   }
   std::vector<vtkDataArray*> materialArrays;
   vtkDataArray* emission = MaterialArray(input, this->EmissionArrayName);

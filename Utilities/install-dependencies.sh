@@ -15,6 +15,7 @@ packages=(
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
   libgtest-dev googletest
   xvfb xauth
+  clang libclang-rt-14-dev               # the libFuzzer target (Testing/Fuzz)
 )
 
 missing=()

@@ -4,6 +4,8 @@ and solved without a crash; what does not add up is refused with a message namin
 input passes through unchanged."""
 import os
 import re
+import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -126,6 +128,21 @@ class HierarchyFiles(unittest.TestCase):
         self.assertEqual(messages.errors, [])
         self.refused(mesh, f"1 of {self.nodes} nodes have an area that is not the sum of their children's",
                      "Apply FaceClusterHierarchy")
+
+    def test_the_command_line_says_error_for_an_edited_file(self):
+        mesh = meshes.snapshot(self.mesh)
+        centroid = mesh.GetFieldData().GetArray("FaceClusterHierarchyCentroid")
+        centroid.SetComponent(self.nodes - 1, 2, centroid.GetComponent(self.nodes - 1, 2) + 0.5)  # the root's
+        scene = meshes.write_vtp(mesh, self.path("edited-centroid.vtp"))
+        output = self.path("never.vtp")
+        result = subprocess.run([sys.executable, "-m", "fcr", "solve", scene, "-o", output, "-q"],
+                                capture_output=True, text=True, timeout=120)
+        self.assertEqual(result.returncode, 1, result.stderr)
+        self.assertIn(f"error: The input's face cluster hierarchy cannot be reused: the hierarchy arrays are "
+                      f"inconsistent: 1 of {self.nodes} nodes have a centroid that is not their children's",
+                      result.stderr)
+        self.assertNotIn("Traceback", result.stderr)
+        self.assertFalse(os.path.exists(output))
 
     def test_a_leaf_edited_consistently_is_caught_against_the_mesh(self):
         mesh = meshes.snapshot(self.mesh)

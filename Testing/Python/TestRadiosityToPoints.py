@@ -209,6 +209,22 @@ class SmallMeshes(unittest.TestCase):
         self.assertEqual(len(messages.errors), 1)
         self.assertIn("2 components", messages.errors[0])
 
+    def test_nan_radiosity_and_coordinates_are_refused_with_a_count(self):
+        mesh = meshes.grid(3)
+        radiosity = meshes.add_uniform_cell_array(mesh, "Radiosity", 1.0)
+        radiosity.SetComponent(4, 1, float("nan"))
+        radiosity.SetComponent(9, 0, float("inf"))
+        filt, messages = to_points(mesh, quiet=True)
+        self.assertEqual(len(messages.errors), 1, messages.errors)
+        self.assertIn("2 of 18 faces of the cell array 'Radiosity' have a NaN or infinite value", messages.errors[0])
+        self.assertEqual(meshes.differences(mesh, filt.GetOutput()), [])
+        mesh = meshes.grid(3)
+        meshes.add_uniform_cell_array(mesh, "Radiosity", 1.0)
+        mesh.GetPoints().SetPoint(0, float("nan"), 0.0, 0.0)
+        filt, messages = to_points(mesh, quiet=True)
+        self.assertIn("1 of 16 points have NaN or infinite coordinates", messages.errors[0])
+        self.assertEqual(meshes.differences(mesh, filt.GetOutput()), [])
+
     def test_empty_input(self):
         filt, messages = to_points(vtkPolyData())
         self.assertEqual(messages.errors, [])
