@@ -106,7 +106,9 @@ bool ReadIntegers(vtkFieldData* fd, const char* name, int components, IntegerVal
   }
   const std::size_t size = static_cast<std::size_t>(array->GetNumberOfValues());
   static_assert(sizeof(vtkIdType) == sizeof(std::int64_t), "this VTK has 64-bit ids");
-  if (auto* ids = vtkIdTypeArray::FastDownCast(array))
+  // SafeDownCast, not FastDownCast: the latter also "casts" vtkTypeInt64Array, a distinct class
+  // (undefined behaviour, reported by UBSan).
+  if (auto* ids = vtkIdTypeArray::SafeDownCast(array))
   {
     out.Values = { reinterpret_cast<const std::int64_t*>(ids->GetPointer(0)), size };
     out.Checksum = size >= 2 ? static_cast<std::uint64_t>(out.Values.Data[1]) : 0;
