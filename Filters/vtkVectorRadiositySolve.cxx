@@ -1,9 +1,8 @@
 #include "vtkVectorRadiositySolve.h"
 
-#include "vtkSelectedCellArray.h"
-
 #include "vtkFaceClusterHierarchyArrays.h"
 #include "vtkPolyDataTriangles.h"
+#include "vtkRadiosityArrays.h"
 
 #include "EmbreeRayCaster.h"
 #include "RadiositySolver.h"
@@ -13,6 +12,7 @@
 #include "vtkDataArray.h"
 #include "vtkDataObject.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
@@ -38,20 +38,6 @@ vtkStandardNewMacro(vtkVectorRadiositySolve);
 
 namespace
 {
-/// A 3-component double cell array holding one Vector3 per face.
-vtkSmartPointer<vtkDoubleArray> ToCellArray(const char* name, const fcr::LargeVector<fcr::Vector3>& values)
-{
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
-  if (!values.empty())
-  {
-    std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(fcr::Vector3));
-  }
-  return array;
-}
-
 template <typename ArrayType, typename Value>
 void AddStatistic(vtkFieldData* fieldData, const char* name, Value value)
 {
@@ -66,6 +52,9 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
   AddStatistic<vtkIntArray>(fd, "Iterations", s.Iterations);
   AddStatistic<vtkIntArray>(fd, "RefinementPasses", s.RefinementPasses);
   AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
+  AddStatistic<vtkIntArray>(fd, "BudgetReached", static_cast<int>(s.BudgetReached));
+  AddStatistic<vtkTypeInt64Array>(fd, "LinksOverError", s.LinksOverError);
+  AddStatistic<vtkDoubleArray>(fd, "EpsilonReached", s.EpsilonReached);
   AddStatistic<vtkTypeInt64Array>(fd, "Elements", s.ElementsCreated);
   AddStatistic<vtkTypeInt64Array>(fd, "VolumeClusterElements", s.VolumeClusterElements);
   AddStatistic<vtkTypeInt64Array>(fd, "FaceClusterElements", s.FaceClusterElements);
@@ -89,6 +78,41 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
 }
 
 /// Removes what an earlier solve left on the data (a solved mesh may be solved again).
+/// The sub-face leaves on the front side as field arrays (see SubFaceFaceArrayName).
+void AddSubFaceArrays(const fcr::RadiositySolver& solver, vtkFieldData* fd)
+{
+  vtkNew<vtkIdTypeArray> faces;
+  faces->SetName(vtkVectorRadiositySolve::SubFaceFaceArrayName());
+  vtkNew<vtkFloatArray> corners;
+  corners->SetName(vtkVectorRadiositySolve::SubFaceCornersArrayName());
+  corners->SetNumberOfComponents(9);
+  vtkNew<vtkDoubleArray> radiosity, irradiance;
+  radiosity->SetName(vtkVectorRadiositySolve::SubFaceRadiosityArrayName());
+  irradiance->SetName(vtkVectorRadiositySolve::SubFaceIrradianceArrayName());
+  radiosity->SetNumberOfComponents(3);
+  irradiance->SetNumberOfComponents(3);
+  for (const fcr::RadiositySolver::RefinedPiece& piece : solver.RefinedPieces)
+  {
+    if (piece.Side < 0)
+    {
+      continue;
+    }
+    faces->InsertNextValue(piece.Face);
+    float weights[9];
+    for (int k = 0; k < 3; ++k)
+    {
+      std::copy(piece.Barycentric[k].begin(), piece.Barycentric[k].end(), weights + 3 * k);
+    }
+    corners->InsertNextTypedTuple(weights);
+    radiosity->InsertNextTypedTuple(piece.Radiosity.data());
+    irradiance->InsertNextTypedTuple(piece.Irradiance.data());
+  }
+  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ faces, corners, radiosity, irradiance })
+  {
+    fd->AddArray(array);
+  }
+}
+
 void RemoveSolveArrays(vtkPolyData* output)
 {
   vtkFieldData* fd = output->GetFieldData();
@@ -101,6 +125,12 @@ void RemoveSolveArrays(vtkPolyData* output)
       fd->RemoveArray(i);
     }
   }
+  for (const char* name : { vtkVectorRadiositySolve::SubFaceFaceArrayName(),
+         vtkVectorRadiositySolve::SubFaceCornersArrayName(), vtkVectorRadiositySolve::SubFaceRadiosityArrayName(),
+         vtkVectorRadiositySolve::SubFaceIrradianceArrayName() })
+  {
+    fd->RemoveArray(name);
+  }
   vtkCellData* cd = output->GetCellData();
   for (const char* name :
     { vtkVectorRadiositySolve::RadiosityArrayName(), vtkVectorRadiositySolve::IrradianceArrayName(),
@@ -108,39 +138,6 @@ void RemoveSolveArrays(vtkPolyData* output)
   {
     cd->RemoveArray(name);
   }
-}
-
-/// Whether one channel value of a material is acceptable (NaN never is).
-using ChannelCheck = bool (*)(double);
-bool ValidReflectance(double v)
-{
-  return v >= 0.0 && v < 1.0;
-}
-bool ValidEmission(double v)
-{
-  return v >= 0.0 && std::isfinite(v);
-}
-
-/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
-/// with a channel that fails `valid`.
-vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
-{
-  const vtkIdType faces = array->GetNumberOfTuples();
-  const int components = array->GetNumberOfComponents();
-  values.resize(faces);
-  vtkIdType bad = 0;
-  for (vtkIdType f = 0; f < faces; ++f)
-  {
-    bool ok = true;
-    for (int c = 0; c < 3; ++c)
-    {
-      const double v = array->GetComponent(f, components == 3 ? c : 0);
-      values[f][c] = v;
-      ok = ok && valid(v);
-    }
-    bad += ok ? 0 : 1;
-  }
-  return bad;
 }
 
 /// Output port 1: the leaves' geometry, one triangle per input face under a cluster or face
@@ -258,6 +255,9 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->TransferMode = static_cast<int>(defaults.Mode);
   this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
   this->Seed = static_cast<int>(defaults.Seed);
+  this->MaximumElements = static_cast<vtkIdType>(defaults.MaximumElements);
+  this->MaximumLinks = static_cast<vtkIdType>(defaults.MaximumLinks);
+  this->TimeLimit = defaults.TimeLimitSeconds;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
 }
@@ -270,62 +270,11 @@ const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
 
 bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials)
 {
-  struct Material
+  std::string problem;
+  if (!vtkRadiosityArrays::ReadMaterials(this, input, materials, problem))
   {
-    int ArrayIndex;
-    const char* Default;
-    const char* Role;
-    fcr::LargeVector<fcr::Vector3>* Values;
-    ChannelCheck Valid;
-    const char* Rule;
-    const char* Bad;
-  };
-  const Material wanted[2] = {
-    { 0, "Reflectance", "diffuse reflectance", &materials.Reflectance, ValidReflectance,
-      "Reflectance must be below 1 (no surface reflects more light than it receives) and at least 0",
-      "a channel outside [0, 1) or NaN" },
-    { 1, "Emission", "emission", &materials.Emission, ValidEmission, "Emission must be finite and at least 0",
-      "a negative, NaN or infinite channel" }
-  };
-  std::string reflectanceName;
-  for (const Material& m : wanted)
-  {
-    std::string name;
-    vtkDataArray* array = vtkSelectedCellArray::Get(this, m.ArrayIndex, input, m.Default, name);
-    if (!array)
-    {
-      vtkErrorMacro("The input has no cell array '" << name << "' (" << m.Role
-                                                     << ", 1 or 3 components per face); add it or select another.");
-      return false;
-    }
-    // ParaView selects the first cell array when the default is absent: a mesh without
-    // Emission would otherwise emit its reflectance.
-    if (m.ArrayIndex == 1 && name == reflectanceName)
-    {
-      vtkErrorMacro("The cell array '" << name << "' is selected as both reflectance and emission; add an "
-                                       << "'Emission' cell array or select another.");
-      return false;
-    }
-    reflectanceName = m.ArrayIndex == 0 ? name : reflectanceName;
-    if (array->GetNumberOfTuples() != input->GetNumberOfCells())
-    {
-      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfTuples()
-                                       << " values for " << input->GetNumberOfCells() << " faces.");
-      return false;
-    }
-    if (array->GetNumberOfComponents() != 1 && array->GetNumberOfComponents() != 3)
-    {
-      vtkErrorMacro("The cell array '" << name << "' (" << m.Role << ") has " << array->GetNumberOfComponents()
-                                       << " components; it needs 3 (red, green, blue) or 1 (grey).");
-      return false;
-    }
-    const vtkIdType bad = ReadChannels(array, *m.Values, m.Valid);
-    if (bad > 0)
-    {
-      vtkErrorMacro(<< m.Rule << ": " << bad << " of " << array->GetNumberOfTuples() << " faces of the cell array '"
-                    << name << "' have " << m.Bad << ".");
-      return false;
-    }
+    vtkErrorMacro(<< problem);
+    return false;
   }
   return true;
 }
@@ -343,6 +292,9 @@ fcr::RadiositySettings vtkVectorRadiositySolve::Settings() const
   settings.Mode = this->TransferMode == SCALAR ? fcr::TransferMode::Scalar : fcr::TransferMode::Vector;
   settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
   settings.Seed = static_cast<std::uint64_t>(this->Seed);
+  settings.MaximumElements = static_cast<std::int64_t>(this->MaximumElements);
+  settings.MaximumLinks = static_cast<std::int64_t>(this->MaximumLinks);
+  settings.TimeLimitSeconds = this->TimeLimit;
   return settings;
 }
 
@@ -356,6 +308,18 @@ int vtkVectorRadiositySolve::RequestData(
   {
     vtkErrorMacro("Input or output is not vtkPolyData.");
     return 0;
+  }
+  // Aborted before the start, or upstream (this VTK flags an aborted filter's outputs, and
+  // CheckAbort sees it): empty outputs, and no complaint about the missing hierarchy.
+  if (this->CheckAbort())
+  {
+    if (this->GetAbortExecute())
+    {
+      vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
+    }
+    output->Initialize();
+    elementsOutput->Initialize();
+    return 1;
   }
   // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
   // stays to be mistaken for this one's.
@@ -421,17 +385,32 @@ int vtkVectorRadiositySolve::RequestData(
       return 1;
     }
     vtkCellData* cd = output->GetCellData();
-    cd->AddArray(ToCellArray(RadiosityArrayName(), solver.Radiosity));
-    cd->AddArray(ToCellArray(IrradianceArrayName(), solver.Irradiance));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
     if (this->TwoSided)
     {
-      cd->AddArray(ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
-      cd->AddArray(ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
     }
     // The ray-casting scene is built here, not by the solver; count it as setup.
     fcr::RadiosityStatistics s = solver.Statistics();
     s.SetupSeconds += raySceneSeconds;
     AddStatistics(s, output->GetFieldData());
+    if (s.BudgetReached != fcr::Budget::None)
+    {
+      const char* what = s.BudgetReached == fcr::Budget::Elements
+        ? "element budget (MaximumElements " 
+        : (s.BudgetReached == fcr::Budget::Links ? "link budget (MaximumLinks " : "time limit (TimeLimit ");
+      const double limit = s.BudgetReached == fcr::Budget::Elements ? static_cast<double>(this->MaximumElements)
+        : s.BudgetReached == fcr::Budget::Links                     ? static_cast<double>(this->MaximumLinks)
+                                                                    : this->TimeLimit;
+      vtkWarningMacro("The solve reached its " << what << limit << ") and stopped refining there: " << s.LinksOverError
+                                               << " of its " << s.Links << " links carry more error than Epsilon "
+                                               << this->Epsilon << " allows (the whole scene is refined to Epsilon "
+                                               << s.EpsilonReached << "). The result is complete and consistent, but "
+                                               << "coarser than asked; raise the budget for more detail.");
+    }
+    AddSubFaceArrays(solver, output->GetFieldData());
     BuildElementsOutput(solver, mesh, elementsOutput);
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
@@ -460,4 +439,7 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TransferMode: " << this->GetTransferModeAsString() << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "Seed: " << this->Seed << "\n";
+  os << indent << "MaximumElements: " << this->MaximumElements << "\n";
+  os << indent << "MaximumLinks: " << this->MaximumLinks << "\n";
+  os << indent << "TimeLimit: " << this->TimeLimit << "\n";
 }

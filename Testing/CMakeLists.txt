@@ -6,14 +6,20 @@ add_executable(fcrCoreTests
   Core/TestAnalyticFormFactors.cxx
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx
+  Core/TestCubeSphere.cxx
   Core/TestDualGraph.cxx
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
   Core/TestFaceClusterTreeDecoding.cxx
+  Core/TestMuseumScene.cxx
+  Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
+  Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestRadiositySolver.cxx
+  Core/TestRefinedVertexRadiosity.cxx
+  Core/TestSolverStability.cxx
   Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 target_compile_definitions(fcrCoreTests PRIVATE "FCR_TESTING_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data\"")
@@ -25,8 +31,9 @@ set(fcr_python_env
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
-    TestCommandLine
-    TestClusterImage)
+    TestCommandLine TestMeshFiles TestSceneSource
+    TestClusterImage TestRefinedMesh TestRadiosityImages
+    TestRadiosityReference TestMetrics)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -42,6 +49,24 @@ set_tests_properties(ParaView.TestPluginProxy PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   # ParaView's own drivers fail a test on these lines; so do we.
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: the scene source in Sources > Radiosity, every scene made from the plugin alone.
+add_test(NAME ParaView.TestSceneSourceProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestSceneSourceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestSceneSourceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: the Monte Carlo reference's proxy (building its scene with Python/meshes.py).
+add_test(NAME ParaView.TestReferenceProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestReferenceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestReferenceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
 # ParaView: bad input reaches the output window (caught there by the script) and passes through.
@@ -63,6 +88,26 @@ set_tests_properties(ParaView.TestScriptPipeline PROPERTIES
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
 
+# ParaView: the documented pvpython example (Documentation/pvpython-pipeline.py) with its own checks.
+add_test(NAME ParaView.DocumentationPipeline
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_SOURCE_DIR}/Documentation/pvpython-pipeline.py"
+    --plugin "$<TARGET_FILE:FaceClusterRadiosity>" --scene "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    --png "${CMAKE_CURRENT_BINARY_DIR}/cornell_box_pvpython.png")
+set_tests_properties(ParaView.DocumentationPipeline PROPERTIES
+  TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: a long solve aborted from pvpython through an observer on its progress.
+add_test(NAME ParaView.TestAbortSolve
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestAbortSolve.py"
+    "$<TARGET_FILE:FaceClusterRadiosity>" "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp")
+set_tests_properties(ParaView.TestAbortSolve PROPERTIES
+  TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "the next update solved 9470 faces"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback;FAILED")
+
 # The hierarchy benchmark (run by hand, see Documentation/hierarchy-benchmark.md), and a small
 # smoke run of it so it cannot rot.
 add_executable(BenchmarkHierarchy Benchmarks/BenchmarkHierarchy.cxx)
@@ -75,9 +120,77 @@ set_tests_properties(Benchmark.HierarchySmoke PROPERTIES TIMEOUT 300)
 add_executable(BenchmarkSolver Benchmarks/BenchmarkSolver.cxx "${CMAKE_SOURCE_DIR}/Filters/vtkPolyDataTriangles.cxx")
 target_include_directories(BenchmarkSolver PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core" "${CMAKE_SOURCE_DIR}/Filters")
 target_compile_definitions(BenchmarkSolver PRIVATE "FCR_DATA_DIR=\"${CMAKE_SOURCE_DIR}/Data\"")
-target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::CommonCore VTK::CommonDataModel)
+target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::FiltersCore VTK::CommonCore VTK::CommonDataModel)
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
+
+# Install: `cmake --install` staged into a scratch root outside the source and build trees (see
+# Install/StageInstall.py), then python3, pvpython and `python3 -m fcr` use it through their
+# default look-ups, run from that root's empty folder `work`; the last test uninstalls it.
+string(MD5 fcr_build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${fcr_build_hash}" 0 8 fcr_build_hash)
+set(fcr_stage_root "/tmp/fcr-staged-install-${fcr_build_hash}")
+set(fcr_stage_work "${fcr_stage_root}/work")
+add_test(NAME Install.Stage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/StageInstall.py" stage
+    "${fcr_stage_root}" "${CMAKE_BINARY_DIR}" "$<TARGET_FILE:ParaView::pvpython>")
+add_test(NAME Install.Python
+  COMMAND "${fcr_stage_root}/usr/bin/python3" "${CMAKE_CURRENT_SOURCE_DIR}/Install/CheckInstalledPython.py"
+    "${fcr_stage_root}"
+  WORKING_DIRECTORY "${fcr_stage_work}")
+add_test(NAME Install.ParaViewAutoload
+  COMMAND "${fcr_stage_root}/usr/bin/pvpython" "${CMAKE_CURRENT_SOURCE_DIR}/Install/CheckInstalledPlugin.py"
+    "${fcr_stage_root}"
+  WORKING_DIRECTORY "${fcr_stage_work}")
+add_test(NAME Install.CommandLine
+  COMMAND "${fcr_stage_root}/usr/bin/python3" -m fcr solve "${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    -o cornell_box_radiosity.vtp
+  WORKING_DIRECTORY "${fcr_stage_work}")
+set_tests_properties(Install.CommandLine PROPERTIES PASS_REGULAR_EXPRESSION "9470 faces, hierarchy")
+add_test(NAME Install.Unstage
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Install/StageInstall.py" unstage
+    "${fcr_stage_root}" "${CMAKE_BINARY_DIR}")
+set_tests_properties(Install.Stage PROPERTIES FIXTURES_SETUP FcrInstalled)
+set_tests_properties(Install.Unstage PROPERTIES FIXTURES_CLEANUP FcrInstalled)
+set_tests_properties(Install.Python Install.ParaViewAutoload Install.CommandLine PROPERTIES
+  FIXTURES_REQUIRED FcrInstalled
+  TIMEOUT 120
+  # A user's environment: nothing set for this project.
+  ENVIRONMENT_MODIFICATION "PYTHONPATH=unset:;LD_LIBRARY_PATH=unset:;PV_PLUGIN_PATH=unset:;PV_PLUGIN_CONFIG_FILE=unset:"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback;FAILED")
+
+# The real ParaView GUI (under ctest's Xvfb), started from the staged install so that it loads the
+# plugin on start-up as a user's does; --dr keeps a user's settings (and plugins) out. The Cornell
+# box pipeline built by script, then the same from Documentation/cornell_box.pvsm, each screenshot
+# compared with one baseline.
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/GUI")
+foreach (mode IN ITEMS Pipeline State)
+  add_test(NAME GUI.CornellBox${mode}
+    COMMAND "${fcr_stage_root}/usr/bin/paraview" --dr "--script=${CMAKE_CURRENT_SOURCE_DIR}/GUI/TestCornellBoxGUI.py" --exit
+    WORKING_DIRECTORY "${fcr_stage_work}")
+  set(fcr_gui_env
+    "FCR_SCENE=${CMAKE_SOURCE_DIR}/Data/cornell_box.vtp"
+    "FCR_BASELINE=${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline/CornellBoxGUI.png"
+    "FCR_OUTPUT=${CMAKE_CURRENT_BINARY_DIR}/GUI")
+  if (mode STREQUAL "State")
+    list(APPEND fcr_gui_env "FCR_STATE=${CMAKE_SOURCE_DIR}/Documentation/cornell_box.pvsm")
+  endif ()
+  string(TOLOWER "${mode}" fcr_gui_mode)
+  set_tests_properties(GUI.CornellBox${mode} PROPERTIES
+    FIXTURES_REQUIRED FcrInstalled
+    TIMEOUT 180
+    ENVIRONMENT "${fcr_gui_env}"
+    ENVIRONMENT_MODIFICATION "PYTHONPATH=unset:;LD_LIBRARY_PATH=unset:;PV_PLUGIN_PATH=unset:;PV_PLUGIN_CONFIG_FILE=unset:"
+    PASS_REGULAR_EXPRESSION "GUI Cornell box \\(${fcr_gui_mode}\\)"
+    FAIL_REGULAR_EXPRESSION "Traceback;FAILED;ERROR: ;ERR\\|")
+endforeach ()
+
+# The Cornell box measurement of the Monte Carlo reference (run by hand, see
+# Documentation/reference.md), and its smoke run.
+add_test(NAME Benchmark.ReferenceCornellBoxSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/reference_cornell_box.py"
+    --paths 2,4 --out "${CMAKE_CURRENT_BINARY_DIR}/ReferenceCornellBoxSmoke")
+set_tests_properties(Benchmark.ReferenceCornellBoxSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}")
 
 # The hierarchy decoding under libFuzzer: Testing/Fuzz is a project of its own built with clang
 # (the core's decoding files only), then fuzzed for a bounded time from the committed seeds.

@@ -18,6 +18,8 @@
 #include "RayCaster.h"
 #include "TransportElements.h"
 
+#include <array>
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -44,6 +46,19 @@ public:
   /// side the normal points to; the Back arrays hold the other side when TwoSided.
   LargeVector<Vector3> Radiosity, Irradiance, RadiosityBack, IrradianceBack;
 
+  /// A leaf of the solution below an input face: one of the face's regular 4-way sub-triangles.
+  struct RefinedPiece
+  {
+    Index Face;
+    int Side; ///< +1: the side the normal points to; -1: the back (TwoSided)
+    /// Barycentric coordinates of the piece's corners in the face (weights of the face's
+    /// corners 0, 1, 2); dyadic fractions, so exact in float down to 2^-23.
+    std::array<std::array<float, 3>, 3> Barycentric;
+    Vector3 Radiosity, Irradiance;
+  };
+  /// The sub-face leaves, in element order; the face arrays above hold their area-weighted means.
+  std::vector<RefinedPiece> RefinedPieces;
+
   const RadiosityStatistics& Statistics() const { return this->Stats; }
   const TransportElements& Elements() const { return *this->Hierarchy; }
 
@@ -61,6 +76,9 @@ private:
   bool Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next);
   bool DecideSelf(Index element, std::vector<Pending>& next);
   void OpenWithEstimate(Index e);
+  /// Whether opening element e (if it is not open yet) and adding `links` more links stays
+  /// within the budgets; records the first budget that says no.
+  bool WithinBudget(Index e, std::int64_t links);
   void Gather();
   void PushPull(Index e, const DirectionalIrradiance& above);
   void PostProcess();
@@ -74,6 +92,9 @@ private:
   std::unique_ptr<LinkEstimator> Estimator;
   RadiosityStatistics Stats;
   double Threshold = 0.0; ///< eps times the emitted power
+  /// Links in the elements plus links waiting to be estimated (for the link budget).
+  std::int64_t CommittedLinks = 0;
+  std::chrono::steady_clock::time_point SolveStart;
 };
 
 } // namespace fcr

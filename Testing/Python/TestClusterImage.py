@@ -5,21 +5,18 @@ Needs an X server (ctest runs under xvfb-run). With --write-baseline PATH the pi
 there instead, to be looked at before it replaces the baseline."""
 import os
 import sys
-import tempfile
 import unittest
-
-from vtkmodules.vtkTestingRendering import vtkTesting
 
 from fcr import rendering, vtkFaceClusterHierarchy
 
 import meshes
+from images import image_error
 
 SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BASELINE = os.path.join(SOURCE, "Testing", "Data", "Baseline", "BunnyClusters.png")
 # vtkTesting's error (vtkImageDifference summed over the image, after its small-shift search) is
-# 0 for identical renderings. Measured here against the 60-cluster baseline (colours from a
-# greedy colouring of the cluster adjacency, so similar cuts can share many colours): the
-# 61-cut scores 1308, the 59-cut 73, the 40-cut 33. VTK's own default threshold, 10, tolerates
+# 0 for identical renderings. Measured here against the 60-cluster baseline: the 61-cut scores
+# 2105, the 59-cut 3141, the 40-cut 4215. VTK's own default threshold, 10, tolerates
 # rasterisation noise and rejects these changes of the clustering.
 THRESHOLD = 10.0
 
@@ -32,27 +29,16 @@ def render_window(cluster_count=60):
     return rendering.cluster_scene(hierarchy.GetOutput(), size=(400, 400))
 
 
-def image_error(window, baseline):
-    """vtkTesting's comparison of the window against a baseline PNG: returns (passed, error)."""
-    testing = vtkTesting()
-    for argument in ("-V", baseline, "-T", tempfile.gettempdir()):
-        testing.AddArgument(argument)
-    testing.SetRenderWindow(window)
-    window.Render()
-    result = testing.RegressionTest(THRESHOLD)
-    return result == vtkTesting.PASSED, testing.GetImageDifference()
-
-
 class ClusterImage(unittest.TestCase):
     def test_matches_baseline(self):
-        passed, error = image_error(render_window(), BASELINE)
+        passed, error = image_error(render_window(), BASELINE, THRESHOLD)
         print(f"image difference {error:.3f} (threshold {THRESHOLD})")
         self.assertTrue(passed, f"the rendering differs from {BASELINE} by {error}")
 
     def test_comparison_catches_a_different_clustering(self):
         # Guard against a comparison that passes anything.
         with meshes.quiet_pipeline():
-            passed, error = image_error(render_window(cluster_count=59), BASELINE)
+            passed, error = image_error(render_window(cluster_count=59), BASELINE, THRESHOLD)
         self.assertFalse(passed)
         self.assertGreater(error, 3 * THRESHOLD)
 
