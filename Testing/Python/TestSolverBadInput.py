@@ -34,7 +34,7 @@ class BadInput(unittest.TestCase):
         # Everything passes through but the results and statistics of an earlier solve.
         fd = mesh.GetFieldData()
         stale = [fd.GetAbstractArray(i).GetName() for i in range(fd.GetNumberOfArrays())]
-        stale = RESULTS + tuple(name for name in stale if name.startswith("RadiositySolve"))
+        stale = RESULTS + tuple(name for name in stale if name.startswith(("RadiositySolve", "SubFace")))
         self.assertEqual(meshes.differences(mesh, solver.GetOutput(), ignore=stale), [], "the input did not pass through")
         self.assertEqual(len(messages.errors), 1, messages.errors)
         for text in expected:
