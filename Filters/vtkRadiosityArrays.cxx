@@ -68,6 +68,7 @@ bool ReadMaterials(vtkAlgorithm* algorithm, vtkPolyData* input, fcr::SurfaceMate
       "a negative, NaN or infinite channel" }
   };
   std::ostringstream text;
+  std::string reflectanceName;
   for (const Material& m : wanted)
   {
     std::string name;
@@ -76,6 +77,13 @@ bool ReadMaterials(vtkAlgorithm* algorithm, vtkPolyData* input, fcr::SurfaceMate
     {
       text << "The input has no cell array '" << name << "' (" << m.Role
            << ", 1 or 3 components per face); add it or select another.";
+    }
+    else if (m.ArrayIndex == 1 && name == reflectanceName)
+    {
+      // ParaView selects the first cell array when the default is absent: a mesh without
+      // Emission would otherwise emit its reflectance.
+      text << "The cell array '" << name << "' is selected as both reflectance and emission; add an "
+           << "'Emission' cell array or select another.";
     }
     else if (array->GetNumberOfTuples() != input->GetNumberOfCells())
     {
@@ -101,6 +109,7 @@ bool ReadMaterials(vtkAlgorithm* algorithm, vtkPolyData* input, fcr::SurfaceMate
       problem = text.str();
       return false;
     }
+    reflectanceName = m.ArrayIndex == 0 ? name : reflectanceName;
   }
   return true;
 }

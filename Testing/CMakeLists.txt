@@ -11,6 +11,7 @@ add_executable(fcrCoreTests
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
+  Core/TestFaceClusterTreeDecoding.cxx
   Core/TestMuseumScene.cxx
   Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
@@ -21,6 +22,7 @@ add_executable(fcrCoreTests
   Core/TestSolverStability.cxx
   Core/TestVertexRadiosity.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
+target_compile_definitions(fcrCoreTests PRIVATE "FCR_TESTING_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data\"")
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
 
 # VTK Python: Debian's /usr/bin/python3 imports the package fcr from the build tree.
@@ -28,7 +30,7 @@ set(fcr_python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   "FCR_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
   "FCR_BINARY_DIR=${CMAKE_BINARY_DIR}")
-foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
+foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages
     TestRadiosityReference TestMetrics)
@@ -63,6 +65,15 @@ add_test(NAME ParaView.TestReferenceProxy
   COMMAND ParaView::pvbatch --force-offscreen-rendering
     "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestReferenceProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
 set_tests_properties(ParaView.TestReferenceProxy PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
+  FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
+
+# ParaView: bad input reaches the output window (caught there by the script) and passes through.
+add_test(NAME ParaView.TestBadInputProxy
+  COMMAND ParaView::pvbatch --force-offscreen-rendering
+    "${CMAKE_CURRENT_SOURCE_DIR}/ParaView/TestBadInputProxy.py" "$<TARGET_FILE:FaceClusterRadiosity>")
+set_tests_properties(ParaView.TestBadInputProxy PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/Python"
   FAIL_REGULAR_EXPRESSION "ERROR: ;ERR\\|;DeprecationWarning;Traceback")
@@ -180,3 +191,22 @@ add_test(NAME Benchmark.ReferenceCornellBoxSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/reference_cornell_box.py"
     --paths 2,4 --out "${CMAKE_CURRENT_BINARY_DIR}/ReferenceCornellBoxSmoke")
 set_tests_properties(Benchmark.ReferenceCornellBoxSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}")
+
+# The hierarchy decoding under libFuzzer: Testing/Fuzz is a project of its own built with clang
+# (the core's decoding files only), then fuzzed for a bounded time from the committed seeds.
+# New inputs go to the build tree; a crash writes its input there and fails the test.
+find_program(FCR_CLANGXX NAMES clang++ clang++-14)
+if (FCR_CLANGXX)
+  set(fcr_fuzz_dir "${CMAKE_CURRENT_BINARY_DIR}/Fuzz")
+  add_test(NAME Fuzz.BuildHierarchyDecoding
+    COMMAND "${CMAKE_CTEST_COMMAND}" --build-and-test "${CMAKE_CURRENT_SOURCE_DIR}/Fuzz" "${fcr_fuzz_dir}"
+      --build-generator "${CMAKE_GENERATOR}" --build-noclean
+      --build-options "-DCMAKE_CXX_COMPILER=${FCR_CLANGXX}" "-DEigen3_DIR=${Eigen3_DIR}")
+  set_tests_properties(Fuzz.BuildHierarchyDecoding PROPERTIES FIXTURES_SETUP fcr_fuzzer TIMEOUT 600)
+  file(MAKE_DIRECTORY "${fcr_fuzz_dir}/corpus")
+  add_test(NAME Fuzz.HierarchyDecoding
+    COMMAND "${fcr_fuzz_dir}/FuzzHierarchyDecoding" -max_total_time=20 -timeout=10 -rss_limit_mb=2048
+      -print_final_stats=1 "-artifact_prefix=${fcr_fuzz_dir}/" "${fcr_fuzz_dir}/corpus"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/corpus" "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/regressions")
+  set_tests_properties(Fuzz.HierarchyDecoding PROPERTIES FIXTURES_REQUIRED fcr_fuzzer TIMEOUT 120)
+endif ()

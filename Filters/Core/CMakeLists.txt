@@ -10,6 +10,7 @@ add_library(fcrCore STATIC
   EmitterSampler.cxx
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
+  FaceClusterTreeDecoding.cxx
   FurnaceSphereScene.cxx
   LinkEstimator.cxx
   MonteCarloReference.cxx
