@@ -15,6 +15,7 @@ packages=(
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
   libgtest-dev googletest
   xvfb xauth
+  python3-numpy python3-matplotlib       # the Python tests, fcr.metrics, the charts (paraview itself depends on matplotlib)
   python3-venv libxtst6                  # Install.* tests (a venv of Debian's python3); grab_property_panels.py (XTest)
   clang libclang-rt-14-dev               # the libFuzzer target (Testing/Fuzz)
 )
