@@ -5,6 +5,7 @@
 #include "vtkRadiosityArrays.h"
 
 #include "EmbreeRayCaster.h"
+#include "ProgressiveRadiosity.h"
 #include "RadiositySolver.h"
 
 #include "vtkCellArray.h"
@@ -30,7 +31,9 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <functional>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -49,6 +52,7 @@ void AddStatistic(vtkFieldData* fieldData, const char* name, Value value)
 
 void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
 {
+  AddStatistic<vtkIntArray>(fd, "Method", vtkVectorRadiositySolve::FACE_CLUSTER);
   AddStatistic<vtkIntArray>(fd, "Iterations", s.Iterations);
   AddStatistic<vtkIntArray>(fd, "RefinementPasses", s.RefinementPasses);
   AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
@@ -75,6 +79,42 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
   AddStatistic<vtkDoubleArray>(fd, "EmittedPower", s.EmittedPower);
   AddStatistic<vtkDoubleArray>(fd, "AbsorbedPower", s.AbsorbedPower);
   AddStatistic<vtkDoubleArray>(fd, "EnergyResidual", s.EnergyResidual);
+}
+
+/// The statistics of a progressive solve: those of the face cluster solve that apply, under the
+/// same names, and its own.
+void AddStatistics(const fcr::ProgressiveStatistics& s, double setupSeconds, vtkFieldData* fd)
+{
+  AddStatistic<vtkIntArray>(fd, "Method", vtkVectorRadiositySolve::PROGRESSIVE);
+  AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
+  AddStatistic<vtkTypeInt64Array>(fd, "Shots", s.Shots);
+  AddStatistic<vtkDoubleArray>(fd, "UnshotFraction", s.UnshotFraction);
+  AddStatistic<vtkTypeInt64Array>(fd, "RaysCast", s.RaysCast);
+  AddStatistic<vtkDoubleArray>(fd, "SetupSeconds", setupSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "ShootSeconds", s.Seconds);
+  AddStatistic<vtkDoubleArray>(fd, "EmittedPower", s.EmittedPower);
+  AddStatistic<vtkDoubleArray>(fd, "AbsorbedPower", s.AbsorbedPower);
+  AddStatistic<vtkDoubleArray>(fd, "EnergyResidual", s.EnergyResidual);
+}
+
+/// Progress to the algorithm's observers (each new fraction once); false once it is aborted.
+std::function<bool(double)> ProgressTo(vtkAlgorithm* algorithm)
+{
+  auto last = std::make_shared<double>(-1.0);
+  return [algorithm, last](double fraction) {
+    if (fraction != *last)
+    {
+      *last = fraction;
+      algorithm->UpdateProgress(fraction);
+    }
+    return !algorithm->CheckAbort();
+  };
+}
+
+bool AnyEmits(const fcr::SurfaceMaterials& materials)
+{
+  return std::any_of(
+    materials.Emission.begin(), materials.Emission.end(), [](const fcr::Vector3& e) { return e.maxCoeff() > 0.0; });
 }
 
 /// Removes what an earlier solve left on the data (a solved mesh may be solved again).
@@ -255,11 +295,22 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->TransferMode = static_cast<int>(defaults.Mode);
   this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
   this->Seed = static_cast<int>(defaults.Seed);
+  this->Method = FACE_CLUSTER;
+  const fcr::ProgressiveSettings progressive;
+  this->ProgressiveTolerance = progressive.Tolerance;
+  this->MaximumShots = static_cast<int>(progressive.MaximumShots);
+  this->ReceiverSamples = progressive.ReceiverSamples;
+  this->VisibilityRays = progressive.VisibilityRays;
   this->MaximumElements = static_cast<vtkIdType>(defaults.MaximumElements);
   this->MaximumLinks = static_cast<vtkIdType>(defaults.MaximumLinks);
   this->TimeLimit = defaults.TimeLimitSeconds;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
+}
+
+const char* vtkVectorRadiositySolve::GetMethodAsString() const
+{
+  return this->Method == FACE_CLUSTER ? "FaceCluster" : this->Method == PROGRESSIVE ? "Progressive" : "unknown";
 }
 
 const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
@@ -275,6 +326,10 @@ bool vtkVectorRadiositySolve::ReadMaterials(vtkPolyData* input, fcr::SurfaceMate
   {
     vtkErrorMacro(<< problem);
     return false;
+  }
+  if (!AnyEmits(materials))
+  {
+    vtkWarningMacro("No face emits; radiosity is zero.");
   }
   return true;
 }
@@ -331,6 +386,15 @@ int vtkVectorRadiositySolve::RequestData(
     vtkWarningMacro("The input has no cells; there is nothing to light.");
     return 1;
   }
+  if (this->Method != FACE_CLUSTER && this->Method != PROGRESSIVE)
+  {
+    vtkErrorMacro("Unknown Method " << this->Method << ": use 0 (FaceCluster) or 2 (Progressive).");
+    return 0;
+  }
+  if (this->Method == PROGRESSIVE)
+  {
+    return this->SolveProgressive(input, output);
+  }
   if (!vtkFaceClusterHierarchyArrays::HasHierarchy(input->GetFieldData()))
   {
     vtkErrorMacro("The input has no face cluster hierarchy: apply FaceClusterHierarchy (vtkFaceClusterHierarchy) "
@@ -352,22 +416,8 @@ int vtkVectorRadiositySolve::RequestData(
   {
     return 0;
   }
-  const bool emits = std::any_of(
-    materials.Emission.begin(), materials.Emission.end(), [](const fcr::Vector3& e) { return e.maxCoeff() > 0.0; });
-  if (!emits)
-  {
-    vtkWarningMacro("No face emits; radiosity is zero.");
-  }
 
-  double lastProgress = -1.0;
-  auto progress = [this, &lastProgress](double fraction) {
-    if (fraction != lastProgress)
-    {
-      lastProgress = fraction;
-      this->UpdateProgress(fraction);
-    }
-    return !this->CheckAbort();
-  };
+  const auto progress = ProgressTo(this);
   try
   {
     const auto start = std::chrono::steady_clock::now();
@@ -422,9 +472,73 @@ int vtkVectorRadiositySolve::RequestData(
   return 1;
 }
 
+int vtkVectorRadiositySolve::SolveProgressive(vtkPolyData* input, vtkPolyData* output)
+{
+  fcr::TriangleMesh mesh;
+  std::string problem;
+  if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem))
+  {
+    vtkErrorMacro("The input cannot be solved (" << problem << ").");
+    return 0;
+  }
+  fcr::SurfaceMaterials materials;
+  if (!this->ReadMaterials(input, materials))
+  {
+    return 0;
+  }
+  if (this->TwoSided)
+  {
+    vtkWarningMacro("TwoSided applies to Method FaceCluster only; Progressive lights the side each face's normal "
+                    "points to.");
+  }
+  fcr::ProgressiveSettings settings;
+  settings.Tolerance = this->ProgressiveTolerance;
+  settings.MaximumShots = this->MaximumShots;
+  settings.ReceiverSamples = this->ReceiverSamples;
+  settings.VisibilityRays = this->VisibilityRays;
+  settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
+  settings.Seed = static_cast<std::uint64_t>(this->Seed);
+  try
+  {
+    const auto start = std::chrono::steady_clock::now();
+    const fcr::EmbreeRayCaster rays(mesh);
+    const double raySceneSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fcr::ProgressiveRadiosity solver(mesh, materials, rays, settings);
+    if (!solver.Solve(ProgressTo(this)))
+    {
+      vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
+      output->Initialize();
+      return 1;
+    }
+    output->GetCellData()->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
+    output->GetCellData()->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
+    const fcr::ProgressiveStatistics& s = solver.Statistics();
+    AddStatistics(s, raySceneSeconds, output->GetFieldData());
+    if (!s.Converged)
+    {
+      vtkWarningMacro("Progressive radiosity stopped at MaximumShots " << this->MaximumShots << " with "
+                      << s.UnshotFraction << " of the emitted power unshot (ProgressiveTolerance "
+                      << this->ProgressiveTolerance << "); the result is darker than the solution.");
+    }
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro("The radiosity solve failed: " << e.what() << ".");
+    output->ShallowCopy(input);
+    RemoveSolveArrays(output);
+    return 0;
+  }
+  return 1;
+}
+
 void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Method: " << this->GetMethodAsString() << "\n";
+  os << indent << "ProgressiveTolerance: " << this->ProgressiveTolerance << "\n";
+  os << indent << "MaximumShots: " << this->MaximumShots << "\n";
+  os << indent << "ReceiverSamples: " << this->ReceiverSamples << "\n";
+  os << indent << "VisibilityRays: " << this->VisibilityRays << "\n";
   os << indent << "Epsilon: " << this->Epsilon << "\n";
   os << indent << "SamplesPerLink: " << this->SamplesPerLink << "\n";
   os << indent << "MinimumAreaFraction: " << this->MinimumAreaFraction << "\n";

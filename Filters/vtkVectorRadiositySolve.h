@@ -35,8 +35,15 @@
  * "ElementKind" (0 volume cluster, 1 face cluster, 2 face, 3 sub-face), "ElementSide",
  * "ElementLinks", "FaceId" and "Radiosity".
  *
- * Progress is reported while the solve refines; an abort leaves both outputs empty, with a
- * warning.
+ * Method PROGRESSIVE solves the same input instead with progressive (shooting) radiosity on
+ * the input faces (Cohen et al. 1988, see fcr::ProgressiveRadiosity), the baseline face cluster
+ * radiosity is compared against: no hierarchy is needed (one in the input is ignored), the
+ * properties of the face cluster solve (Epsilon to TimeLimit, TransferMode) do not apply, faces
+ * act on their front side only (TwoSided is ignored, with a warning), output port 1 is empty,
+ * and the statistics are those that apply plus its own (see Documentation/solver-arrays.md).
+ *
+ * Progress is reported while the solve refines (or shoots); an abort leaves both outputs empty,
+ * with a warning.
  *
  * @warning The result does not depend on NumberOfThreads; the same Seed gives the same result.
  *
@@ -69,6 +76,47 @@ public:
   static vtkVectorRadiositySolve* New();
   vtkTypeMacro(vtkVectorRadiositySolve, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The method: FACE_CLUSTER (default), face cluster radiosity over the input's hierarchy; or
+   * PROGRESSIVE, progressive shooting radiosity on the input faces with ray-cast form factors
+   * (for comparison; its cost grows with the square of the face count). Value 1 is kept for a
+   * volume clustering method.
+   */
+  enum Methods
+  {
+    FACE_CLUSTER = 0,
+    PROGRESSIVE = 2
+  };
+
+  ///@{
+  /**
+   * The method, FACE_CLUSTER (default) or PROGRESSIVE; see Methods. Other values are refused.
+   */
+  vtkSetMacro(Method, int);
+  vtkGetMacro(Method, int);
+  void SetMethodToFaceCluster() { this->SetMethod(FACE_CLUSTER); }
+  void SetMethodToProgressive() { this->SetMethod(PROGRESSIVE); }
+  const char* GetMethodAsString() const;
+  ///@}
+
+  ///@{
+  /**
+   * PROGRESSIVE only. Shooting stops when the unshot power is below this fraction of the emitted
+   * power (default 1e-3), or after MaximumShots shots (0: no limit; default 100000), whichever
+   * comes first. The form factor of each receiving face is evaluated at ReceiverSamples points
+   * on it (1, the default: its centroid), each with VisibilityRays rays to points on the shooting
+   * face (default 4).
+   */
+  vtkSetClampMacro(ProgressiveTolerance, double, 0.0, 1.0);
+  vtkGetMacro(ProgressiveTolerance, double);
+  vtkSetClampMacro(MaximumShots, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MaximumShots, int);
+  vtkSetClampMacro(ReceiverSamples, int, 1, 64);
+  vtkGetMacro(ReceiverSamples, int);
+  vtkSetClampMacro(VisibilityRays, int, 1, 64);
+  vtkGetMacro(VisibilityRays, int);
+  ///@}
 
   /**
    * How a link carries light: VECTOR, irradiance and power vectors (the paper's method; curved
@@ -226,8 +274,10 @@ protected:
   ~vtkVectorRadiositySolve() override = default;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Method PROGRESSIVE on the input already copied to `output`.
+  int SolveProgressive(vtkPolyData* input, vtkPolyData* output);
   /// Reads and checks the selected reflectance and emission arrays; false (with an error) when
-  /// one is missing, of the wrong shape or out of range.
+  /// one is missing, of the wrong shape or out of range; warns when no face emits.
   bool ReadMaterials(vtkPolyData* input, fcr::SurfaceMaterials& materials);
   /// The properties as the core solver's settings.
   fcr::RadiositySettings Settings() const;
@@ -243,6 +293,11 @@ protected:
   int TransferMode;
   int NumberOfThreads;
   int Seed;
+  int Method;
+  double ProgressiveTolerance;
+  int MaximumShots;
+  int ReceiverSamples;
+  int VisibilityRays;
   vtkIdType MaximumElements;
   vtkIdType MaximumLinks;
   double TimeLimit;

@@ -159,6 +159,55 @@
           face emits the radiosity is zero (with a warning).
         </Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="FaceCluster"/>
+          <Entry value="2" text="Progressive"/>
+        </EnumerationDomain>
+        <Documentation>
+          FaceCluster: face cluster radiosity over the input's hierarchy (the properties below). Progressive:
+          progressive shooting radiosity on the input faces with ray-cast form factors, the classic baseline
+          to compare with (no hierarchy needed; its cost grows with the square of the face count); it lights
+          front sides only, and leaves the Transport Elements output empty.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ProgressiveTolerance" command="SetProgressiveTolerance" number_of_elements="1" default_values="1e-3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Progressive: shooting stops when the unshot power is below this fraction of the emitted power.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="2"/>
+        </Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumShots" command="SetMaximumShots" number_of_elements="1" default_values="100000" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>
+          Progressive: shots at most, 0 for no limit; a solve that reaches it warns and reports the unshot
+          fraction (RadiositySolveUnshotFraction).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="2"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="ReceiverSamples" command="SetReceiverSamples" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>
+          Progressive: points on each receiving face where its form factor is evaluated (1: the centroid).
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="2"/>
+        </Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="VisibilityRays" command="SetVisibilityRays" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>
+          Progressive: visibility rays from each receiver point to points on the shooting face.
+        </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Method" value="2"/>
+        </Hints>
+      </IntVectorProperty>
       <DoubleVectorProperty name="Epsilon" command="SetEpsilon" number_of_elements="1" default_values="1e-4">
         <DoubleRangeDomain name="range" min="1e-12"/>
         <Documentation>
@@ -259,6 +308,13 @@
           finishes, and the setup and post-processing come on top. The result then depends on the machine's speed.
         </Documentation>
       </DoubleVectorProperty>
+      <PropertyGroup label="Method">
+        <Property name="Method"/>
+        <Property name="ProgressiveTolerance"/>
+        <Property name="MaximumShots"/>
+        <Property name="ReceiverSamples"/>
+        <Property name="VisibilityRays"/>
+      </PropertyGroup>
       <PropertyGroup label="Materials">
         <Property name="ReflectanceArray"/>
         <Property name="EmissionArray"/>
@@ -511,6 +567,13 @@
           so the same seed gives the same result bit for bit, and another seed an independent estimate.
         </Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Method">
+        <Property name="Method"/>
+        <Property name="ProgressiveTolerance"/>
+        <Property name="MaximumShots"/>
+        <Property name="ReceiverSamples"/>
+        <Property name="VisibilityRays"/>
+      </PropertyGroup>
       <PropertyGroup label="Materials">
         <Property name="ReflectanceArray"/>
         <Property name="EmissionArray"/>

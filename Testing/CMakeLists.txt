@@ -16,6 +16,7 @@ add_executable(fcrCoreTests
   Core/TestOrientedBox.cxx
   Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
+  Core/TestProgressiveRadiosity.cxx
   Core/TestRadiositySolver.cxx
   Core/TestRefinedVertexRadiosity.cxx
   Core/TestSolverStability.cxx
@@ -31,7 +32,7 @@ set(fcr_python_env
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages
-    TestRadiosityReference TestMetrics)
+    TestRadiosityReference TestMetrics TestProgressiveMethod)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -180,3 +181,12 @@ add_test(NAME Benchmark.ReferenceCornellBoxSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/reference_cornell_box.py"
     --paths 2,4 --out "${CMAKE_CURRENT_BINARY_DIR}/ReferenceCornellBoxSmoke")
 set_tests_properties(Benchmark.ReferenceCornellBoxSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}")
+
+# Error against time on the Cornell box (run by hand, see Documentation/methods.md), and its smoke
+# run: one setting per method against a tiny reference.
+add_test(NAME Benchmark.ErrorAgainstTimeSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
+    --epsilons 1e-2 --tolerances 5e-1 --paths 4 --runs 1
+    --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke")
+set_tests_properties(Benchmark.ErrorAgainstTimeSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
+  FAIL_REGULAR_EXPRESSION "error: ;Traceback")

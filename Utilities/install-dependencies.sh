@@ -16,6 +16,7 @@ packages=(
   libgtest-dev googletest
   xvfb xauth
   python3-venv libxtst6                  # Install.* tests (a venv of Debian's python3); grab_property_panels.py (XTest)
+  python3-matplotlib                     # Testing/Benchmarks/error_against_time.py draws its chart
 )
 
 missing=()

@@ -17,6 +17,7 @@ add_library(fcrCore STATIC
   OrientedBox.cxx
   PebblePileScene.cxx
   PointTriangleFormFactor.cxx
+  ProgressiveRadiosity.cxx
   RadiositySolver.cxx
   RefinedVertexRadiosity.cxx
   SceneMesh.cxx

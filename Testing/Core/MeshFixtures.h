@@ -220,6 +220,24 @@ inline TriangleMesh Disk(double radius, int rings, double height = 0.0, bool dow
 }
 
 /// Appends `other` to `mesh` as a separate piece shifted by `offset`.
+inline void Append(TriangleMesh& mesh, const TriangleMesh& other, const Vector3& offset);
+
+/// The unit cube seen from inside (n x n squares per side; its faces come first) with a closed
+/// box of side 0.3 floating at (0.35, 0.35, 0.3) ((boxCells)^2 squares per side): a closed room
+/// with an occluder, for shadows.
+inline TriangleMesh RoomWithFloatingBox(int n, int boxCells)
+{
+  TriangleMesh room = Cube(n);
+  Flip(room);
+  TriangleMesh box = Cube(boxCells);
+  for (Vector3& p : box.Points)
+  {
+    p = Vector3(0.35, 0.35, 0.3) + 0.3 * p;
+  }
+  Append(room, box, Vector3::Zero());
+  return room;
+}
+
 inline void Append(TriangleMesh& mesh, const TriangleMesh& other, const Vector3& offset)
 {
   const Index base = static_cast<Index>(mesh.Points.size());

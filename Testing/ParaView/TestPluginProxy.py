@@ -73,10 +73,11 @@ check_panel("FaceClusterHierarchy", vtkFaceClusterHierarchy(),
 import meshes  # noqa: E402
 
 ADVANCED = ("MinimumAreaFraction", "MaximumIterations", "ConvergenceTolerance", "OccludedEpsilonFactor",
-            "NumberOfThreads", "Seed")
+            "NumberOfThreads", "Seed", "MaximumShots", "ReceiverSamples", "VisibilityRays")
 solver_prototype = check_panel(
     "VectorRadiositySolve", vtkVectorRadiositySolve(),
-    ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode") + ADVANCED)
+    ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode", "Method",
+     "ProgressiveTolerance") + ADVANCED)
 for name in ADVANCED:
     check(solver_prototype.GetProperty(name).GetPanelVisibility() == "advanced", f"{name} is an advanced property")
 POINTS_ADVANCED = ("Gamma", "GammaValue", "ReflectanceArrayName", "EmissionArrayName")
@@ -114,6 +115,12 @@ with tempfile.TemporaryDirectory() as tmp:
     solve.TransferMode = "Scalar"
     solve.UpdatePipeline()
     check(servermanager.Fetch(solve).GetCellData().GetArray("Radiosity") is not None, "the scalar mode runs")
+    solve.Method = "Progressive"
+    solve.MaximumShots = 20  # every face of the sphere emits: a full solve would shoot each several times
+    solve.UpdatePipeline()
+    shot = servermanager.Fetch(solve).GetFieldData().GetArray("RadiositySolveShots")
+    check(shot is not None and shot.GetValue(0) == 20, "the Progressive method runs")
+    solve.Method = "FaceCluster"
 
     # Vertex radiosity on the solved sphere: smooth (one material, no creases), about 2 everywhere.
     to_points = RadiosityToPoints(Input=solve)  # noqa: F821 (defined by LoadPlugin)

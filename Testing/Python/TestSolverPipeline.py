@@ -20,7 +20,7 @@ import pipelines
 from pipelines import solve, statistic, with_hierarchy
 
 STATISTICS = [
-    "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
+    "Method", "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
     "SelfLinks", "RaysCast", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
