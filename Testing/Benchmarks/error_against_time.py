@@ -55,19 +55,20 @@ def statistic(data, name):
 
 
 def run(method, knob, value, hierarchy_output, threads, runs, single_above):
-    """Median wall seconds of `runs` solves (one only when it takes more than `single_above`
-    seconds), and the last solve's output."""
-    seconds = []
+    """Median wall and CPU seconds (all threads) of `runs` solves (one only when it takes more
+    than `single_above` seconds), how many ran, and the last solve's output."""
+    seconds, cpu = [], []
     while len(seconds) < runs and not (seconds and seconds[0] > single_above):
         solver = vtkVectorRadiositySolve()
         solver.SetInputData(hierarchy_output)
         solver.SetMethod(METHODS[method])
         getattr(solver, "Set" + knob)(value)
         solver.SetNumberOfThreads(threads)
-        start = time.monotonic()
+        start, start_cpu = time.monotonic(), time.process_time()
         solver.Update()
         seconds.append(time.monotonic() - start)
-    return statistics.median(seconds), len(seconds), solver.GetOutput()
+        cpu.append(time.process_time() - start_cpu)
+    return statistics.median(seconds), statistics.median(cpu), len(seconds), solver.GetOutput()
 
 
 def fastest_table(rows, targets):
@@ -98,7 +99,7 @@ def chart(rows, reference_row, path, title):
     styles = {"FaceCluster": ("tab:blue", "o"), "Progressive": ("tab:orange", "s")}
     for axis, error, label in ((axes[0], "l1", "relative L1"), (axes[1], "l2", "relative L2")):
         for method, (colour, marker) in styles.items():
-            points = sorted((r for r in rows if r["method"] == method), key=lambda r: r["seconds"])
+            points = [r for r in rows if r["method"] == method]  # in the sweep's order
             if not points:
                 continue
             axis.plot([r["seconds"] for r in points], [r[error] for r in points], marker=marker, color=colour,
@@ -110,10 +111,12 @@ def chart(rows, reference_row, path, title):
         axis.axhline(noise, color="grey", linestyle="--", label="the reference's own noise")
         axis.set_xscale("log")
         axis.set_yscale("log")
-        axis.set_xlabel("solve wall time, s (median of runs)")
+        times = [r["seconds"] for r in rows]
+        axis.set_xlim(min(times) / 1.5, max(times) * 2.5)  # room for the labels
+        axis.set_xlabel("solve wall time, s (median of 3 runs; 1 run where one takes over 30 s)")
         axis.set_ylabel(f"{label} of radiosity, emitters left out")
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=8)
+        axis.legend(fontsize=8, loc="lower left")
     figure.suptitle(title)
     figure.tight_layout()
     os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -121,9 +124,25 @@ def chart(rows, reference_row, path, title):
     plt.close(figure)
 
 
+def redraw(args):
+    with open(os.path.join(args.out, "error-against-time.csv"), newline="") as f:
+        rows = [{k: (v if k in ("scene", "method", "knob") else float(v) if v not in ("", "None") else None)
+                 for k, v in row.items()} for row in csv.DictReader(f)]
+    draw(rows, args.out)
+    print(fastest_table(rows, numbers(args.targets)))
+    return 0
+
+
+def draw(rows, out):
+    picture = os.path.join(out, "images", "error_against_time.png")
+    chart(rows, rows[0], picture, f"Cornell box, {int(rows[0]['faces'])} faces: error against a Monte Carlo "
+          f"reference ({int(rows[0]['reference_paths'])} paths per face) and solve time")
+    return picture
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--epsilons", default="1e-2,3e-3,1e-3,3e-4,1e-4,3e-5,1e-5",
+    parser.add_argument("--epsilons", default="1e-2,3e-3,1e-3,3e-4,1e-4,3e-5,1e-5,3e-6",
                         help="FaceCluster's Epsilon sweep")
     parser.add_argument("--tolerances", default="5e-1,3e-1,1e-1,3e-2,1e-2",
                         help="Progressive's ProgressiveTolerance sweep")
@@ -136,7 +155,11 @@ def main():
     parser.add_argument("--targets", default="0.2,0.1,0.05,0.03", help="L1 errors for the table")
     parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
     parser.add_argument("--cache", default="error-against-time-cache", help="where the reference is kept")
+    parser.add_argument("--redraw", action="store_true",
+                        help="only draw the chart and print the table again from --out's CSV")
     args = parser.parse_args()
+    if args.redraw:
+        return redraw(args)
 
     mesh = files.read_mesh(os.path.join(SOURCE, "Data", "cornell_box.vtp"))
     reference = cached_reference(mesh, args.paths, args.seed, args.threads, args.cache)
@@ -152,11 +175,11 @@ def main():
               ("Progressive", "ProgressiveTolerance", numbers(args.tolerances))]
     for method, knob, values in sweeps:
         for value in values:
-            seconds, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
+            seconds, cpu, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
                                         args.single_run_above)
             e = metrics.radiosity_errors(output, reference, exclude_emitters="Emission")
             row = dict(scene="cornell_box", faces=mesh.GetNumberOfCells(), method=method, knob=knob, value=value,
-                       seconds=seconds, runs=runs, l1=e.l1, l2=e.l2, noise_l1=e.reference_noise_l1,
+                       seconds=seconds, cpu_seconds=cpu, runs=runs, l1=e.l1, l2=e.l2, noise_l1=e.reference_noise_l1,
                        noise_l2=e.reference_noise_l2, rays=statistic(output, "RaysCast"),
                        energy_residual=statistic(output, "EnergyResidual"),
                        leaves=statistic(output, "LeafElements"), links=statistic(output, "Links"),
@@ -164,7 +187,7 @@ def main():
                        hierarchy_seconds=hierarchy_seconds if method == "FaceCluster" else 0.0,
                        reference_paths=args.paths)
             rows.append(row)
-            print(f"{method} {knob} {value:g}: {seconds:.3f} s, L1 {e.l1:.4f}, L2 {e.l2:.4f} "
+            print(f"{method} {knob} {value:g}: {seconds:.3f} s (CPU {cpu:.3f} s), L1 {e.l1:.4f}, L2 {e.l2:.4f} "
                   f"(reference noise {e.reference_noise_l1:.4f}, {e.reference_noise_l2:.4f})", flush=True)
 
     os.makedirs(args.out, exist_ok=True)
@@ -173,9 +196,7 @@ def main():
         writer = csv.DictWriter(f, fieldnames=list(rows[0]))
         writer.writeheader()
         writer.writerows(rows)
-    picture = os.path.join(args.out, "images", "error_against_time.png")
-    chart(rows, rows[0], picture, f"Cornell box, {mesh.GetNumberOfCells()} faces: error against a Monte Carlo "
-          f"reference ({args.paths} paths per face) and solve time")
+    picture = draw(rows, args.out)
     print(f"-> {table}, {picture}\n")
     print(fastest_table(rows, numbers(args.targets)))
 

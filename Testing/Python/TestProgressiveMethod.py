@@ -17,8 +17,9 @@ SOURCE = os.environ.get("FCR_SOURCE_DIR", os.path.dirname(os.path.dirname(os.pat
 STATISTICS = ["Method", "Converged", "Shots", "UnshotFraction", "RaysCast", "SetupSeconds", "ShootSeconds",
               "EmittedPower", "AbsorbedPower", "EnergyResidual"]
 
-# Measured: L1 0.0XX between the two methods on the Cornell box (emitters left out); both are
-# about 0.09 from the Monte Carlo reference (Documentation/methods.md).
+# Measured: L1 0.103, L2 0.108 between Progressive shot to 10% unshot and FaceCluster's default
+# on the Cornell box (emitters left out); against the Monte Carlo reference, Progressive at 10%
+# (4 rays) is 0.126 off, FaceCluster 0.081 (Documentation/methods.md). Deterministic: a bound a little above.
 L1_BOUND = 0.12
 
 
