@@ -17,6 +17,7 @@ add_executable(fcrCoreTests
   Core/TestOrientedBox.cxx
   Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
+  Core/TestProgressiveRadiosity.cxx
   Core/TestRadiositySolver.cxx
   Core/TestRefinedVertexRadiosity.cxx
   Core/TestSolverStability.cxx
@@ -33,7 +34,7 @@ set(fcr_python_env
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages
-    TestRadiosityReference TestMetrics)
+    TestRadiosityReference TestMetrics TestProgressiveMethod)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
@@ -210,3 +211,12 @@ if (FCR_CLANGXX)
       "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/corpus" "${CMAKE_CURRENT_SOURCE_DIR}/Data/HierarchyFuzz/regressions")
   set_tests_properties(Fuzz.HierarchyDecoding PROPERTIES FIXTURES_REQUIRED fcr_fuzzer TIMEOUT 120)
 endif ()
+
+# Error against time on the Cornell box (run by hand, see Documentation/methods.md), and its smoke
+# run: one setting per method against a tiny reference.
+add_test(NAME Benchmark.ErrorAgainstTimeSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
+    --epsilons 1e-2 --tolerances 5e-1 --paths 4 --runs 1
+    --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke")
+set_tests_properties(Benchmark.ErrorAgainstTimeSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
+  FAIL_REGULAR_EXPRESSION "error: ;Traceback")
