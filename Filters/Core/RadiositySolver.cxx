@@ -385,12 +385,13 @@ void RadiositySolver::PostProcess()
   const TransportElements& elements = *this->Hierarchy;
   const Index k = this->Mesh.FaceCount();
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
-  this->Radiosity.assign(k, Vector3::Zero());
-  this->Irradiance.assign(k, Vector3::Zero());
-  if (this->Settings.TwoSided)
+  const int sides = this->Settings.TwoSided ? 2 : 1;
+  LargeVector<Vector3>* radiosity[2] = { &this->Radiosity, &this->RadiosityBack };
+  LargeVector<Vector3>* irradiance[2] = { &this->Irradiance, &this->IrradianceBack };
+  for (int side = 0; side < sides; ++side)
   {
-    this->RadiosityBack.assign(k, Vector3::Zero());
-    this->IrradianceBack.assign(k, Vector3::Zero());
+    radiosity[side]->resize(k); // every value is written below
+    irradiance[side]->resize(k);
   }
   auto irradianceAt = [&](const DirectionalIrradiance& total, const Vector3& normal) -> Vector3 {
     if (scalar)
@@ -425,24 +426,45 @@ void RadiositySolver::PostProcess()
   this->Stats.LeafElements = static_cast<std::int64_t>(leaves.size() + subFaceLeaves.size());
 
   // Clusters and faces: every input face below the leaf takes the leaf's irradiance vector
-  // (paper section 3.4). The leaves' face ranges are disjoint, so they run in parallel.
+  // (paper section 3.4). Faces are visited in the mesh's order, not the leaves' (the solver's),
+  // so the per-face arrays are read and written in sequence: at a million faces that halves the
+  // post-processing, which the per-face look-ups' cache misses dominated.
+  std::array<LargeVector<std::int32_t>, 2> leafOf; // per side, per face: its leaf, -1 if refined below
+  for (int side = 0; side < sides; ++side)
+  {
+    leafOf[side].assign(k, -1);
+  }
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+  {
+    const TransportElement& leaf = elements[leaves[i].Element];
+    LargeVector<std::int32_t>& of = leafOf[leaf.Side > 0 ? 0 : 1];
+    for (Index s = leaf.Begin; s < leaf.End; ++s)
+    {
+      of[elements.Volumes.SolverFaces[s]] = static_cast<std::int32_t>(i);
+    }
+  }
   ParallelFor(
-    static_cast<std::int64_t>(leaves.size()),
+    k,
     [&](std::int64_t begin, std::int64_t end) {
-      for (std::int64_t i = begin; i < end; ++i)
+      for (int side = 0; side < sides; ++side)
       {
-        const TransportElement& leaf = elements[leaves[i].Element];
-        LargeVector<Vector3>& b = leaf.Side > 0 ? this->Radiosity : this->RadiosityBack;
-        LargeVector<Vector3>& h = leaf.Side > 0 ? this->Irradiance : this->IrradianceBack;
-        for (Index s = leaf.Begin; s < leaf.End; ++s)
+        const double sign = side == 0 ? 1.0 : -1.0;
+        LargeVector<Vector3>& b = *radiosity[side];
+        LargeVector<Vector3>& h = *irradiance[side];
+        for (std::int64_t f = begin; f < end; ++f)
         {
-          const Index f = elements.Volumes.SolverFaces[s];
-          h[f] = irradianceAt(leaves[i].Total, leaf.Side * elements.FaceNormals[f]);
+          const std::int32_t i = leafOf[side][f];
+          if (i < 0)
+          {
+            h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
+            continue;
+          }
+          h[f] = irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
       }
     },
-    this->Settings.ThreadCount, 64);
+    this->Settings.ThreadCount, 4096);
   // Sub-faces: a face refined below its own level gets the area-weighted mean of its pieces,
   // and each piece is kept (with where it lies in its face) for a refined output mesh.
   this->RefinedPieces.clear();
