@@ -340,6 +340,26 @@ class SolvePictures(unittest.TestCase):
             # clustering's costs are rounded; an unsmoothed picture scores the same as flat).
             self.assertLess(soft, 0.9 * rough)
 
+    def test_progressive_method(self):
+        import numpy
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+
+        with tempfile.TemporaryDirectory() as tmp:
+            # Inside a closed sphere of uniform rho 0.5 and emission 1: B = 2 (lit_sphere's defaults).
+            scene = meshes.write_vtp(meshes.lit_sphere(12), os.path.join(tmp, "sphere.vtp"))
+            lit = os.path.join(tmp, "lit.vtp")
+            result = fcr("solve", scene, "-o", lit, "-q", "--method", "progressive", "--progressive-tolerance", "0.01")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            self.assertIn("progressive radiosity", result.stdout)
+            self.assertRegex(result.stdout, r"\d+ shots, \d+ rays, unshot 0\.0\d+ of the emitted power")
+            b = vtk_to_numpy(meshes.read_vtp(lit).GetCellData().GetArray("Radiosity")).mean()
+            print(f"progressive, closed sphere: mean radiosity {b:.4f} (exact 2, 1% of the power left unshot)")
+            self.assertAlmostEqual(b / 2.0, 1.0, delta=0.02)
+            result = fcr("solve", scene, "-o", lit, "-q", "--method", "progressive", "--elements-png",
+                         os.path.join(tmp, "e.png"))
+            self.assertEqual(result.returncode, 1)
+            self.assertIn("no transport elements", result.stderr)
+
     def test_picture_options(self):
         with tempfile.TemporaryDirectory() as tmp:
             scene = meshes.write_vtp(meshes.lit_sphere(20), os.path.join(tmp, "sphere.vtp"))

@@ -155,6 +155,14 @@ def _solve(args):
     solver.SetMaximumElements(args.max_elements)
     solver.SetMaximumLinks(args.max_links)
     solver.SetTimeLimit(args.time_limit)
+    progressive = args.method == "progressive"
+    if progressive:
+        if args.elements or args.elements_png:
+            print("error: --method progressive has no transport elements; leave out --elements and --elements-png",
+                  file=sys.stderr)
+            return 1
+        solver.SetMethodToProgressive()
+        solver.SetProgressiveTolerance(args.progressive_tolerance)
     seconds = _update(solver, "Radiosity solve", args.quiet)
     if seconds is None:
         return 1
@@ -175,13 +183,19 @@ def _solve(args):
     def stat(name):
         return output.GetFieldData().GetArray("RadiositySolve" + name).GetValue(0)
 
-    phases = ", ".join(f"{label} {stat(name + 'Seconds'):.2f}" for label, name in (
-        ("setup", "Setup"), ("refine", "Refine"), ("gather", "Gather"), ("push-pull", "PushPull"),
-        ("post", "PostProcess")))
     converged = "" if stat("Converged") else " (not converged)"
-    print(f"{args.mesh}: {output.GetNumberOfCells()} faces, hierarchy {hierarchy_seconds:.2f} s, solve {seconds:.2f} s "
-          f"({phases} s); {stat('Elements')} elements ({stat('LeafElements')} leaves), {stat('Links')} links, "
-          f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> {', '.join(outputs)}")
+    if progressive:
+        print(f"{args.mesh}: {output.GetNumberOfCells()} faces, progressive radiosity {seconds:.2f} s: "
+              f"{stat('Shots')} shots, {stat('RaysCast')} rays, unshot {stat('UnshotFraction'):.4f} of the emitted power"
+              f"{converged}, energy residual {stat('EnergyResidual'):.4f} -> {', '.join(outputs)}")
+    else:
+        phases = ", ".join(f"{label} {stat(name + 'Seconds'):.2f}" for label, name in (
+            ("setup", "Setup"), ("refine", "Refine"), ("gather", "Gather"), ("push-pull", "PushPull"),
+            ("post", "PostProcess")))
+        print(f"{args.mesh}: {output.GetNumberOfCells()} faces, hierarchy {hierarchy_seconds:.2f} s, solve {seconds:.2f} s "
+              f"({phases} s); {stat('Elements')} elements ({stat('LeafElements')} leaves), {stat('Links')} links, "
+              f"{stat('Iterations')} iterations{converged}, energy residual {stat('EnergyResidual'):.4f} -> "
+              f"{', '.join(outputs)}")
     if args.elements:
         print(f"transport elements -> {args.elements}")
     if points is not None:
@@ -366,6 +380,12 @@ def build_parser():
                        help=f"gather sweeps at most (default {solver_defaults.GetMaximumIterations()})")
     solve.add_argument("--two-sided", action="store_true",
                        help="faces emit and reflect on both sides (adds RadiosityBack, IrradianceBack)")
+    solve.add_argument("--method", choices=("facecluster", "progressive"), default="facecluster",
+                       help="face cluster radiosity (default), or progressive shooting radiosity on the input faces, "
+                            "the baseline (Documentation/methods.md; slow: its cost grows with the square of the faces)")
+    solve.add_argument("--progressive-tolerance", type=float, default=solver_defaults.GetProgressiveTolerance(),
+                       help="with --method progressive: stop when the unshot power is below this fraction of the "
+                            f"emitted power (default {solver_defaults.GetProgressiveTolerance()})")
     solve.add_argument("--transfer", choices=("vector", "scalar"), default="vector",
                        help="how links carry light: irradiance vectors (default) or scalars, for comparison")
     solve.add_argument("--threads", type=int, default=solver_defaults.GetNumberOfThreads(),
