@@ -25,7 +25,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <cmath>
@@ -134,32 +133,15 @@ int vtkRadiosityToPoints::RequestData(
   }
 
   // Polygons and strips become triangles (cell data copied); vertices and lines are dropped.
-  vtkSmartPointer<vtkPolyData> input = original;
-  const vtkIdType dropped = original->GetNumberOfVerts() + original->GetNumberOfLines();
-  bool needsTriangles = dropped > 0 || original->GetNumberOfStrips() > 0;
-  if (!needsTriangles)
+  vtkIdType dropped = 0;
+  vtkSmartPointer<vtkPolyData> input = vtkPolyDataTriangles::OnlyTriangles(original, dropped);
+  const bool needsTriangles = input.GetPointer() != original;
+  if (dropped > 0)
   {
-    vtkIdType size;
-    const vtkIdType* ids;
-    vtkCellArray* polys = original->GetPolys();
-    for (vtkIdType c = 0; c < polys->GetNumberOfCells() && !needsTriangles; ++c)
-    {
-      polys->GetCellAtId(c, size, ids);
-      needsTriangles = size != 3;
-    }
+    vtkWarningMacro("Dropped " << dropped << " vertex and line cells; only surfaces get vertex radiosity.");
   }
   if (needsTriangles)
   {
-    if (dropped > 0)
-    {
-      vtkWarningMacro("Dropped " << dropped << " vertex and line cells; only surfaces get vertex radiosity.");
-    }
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputData(original);
-    triangles->PassVertsOff();
-    triangles->PassLinesOff();
-    triangles->Update();
-    input = triangles->GetOutput();
     cellRadiosity = input->GetCellData()->GetArray(cellRadiosity->GetName());
     if (!cellRadiosity || input->GetNumberOfCells() == 0)
     {

@@ -6,6 +6,7 @@
 #include "EmbreeRayCaster.h"
 #include "MeshFixtures.h"
 #include "MonteCarloReference.h"
+#include "SolverFixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -21,19 +22,12 @@ using namespace fcr::fixtures;
 namespace
 {
 
-/// A mesh with uniform materials and its ray caster; set Materials afterwards to vary them.
-struct Scene
+/// A lit mesh, one-sided black by default, that the reference runs on.
+struct Scene : LitMesh
 {
-  TriangleMesh Mesh;
-  SurfaceMaterials Materials;
-  std::unique_ptr<EmbreeRayCaster> Rays;
-
   explicit Scene(TriangleMesh mesh, const Vector3& reflectance = Vector3::Zero(), const Vector3& emission = Vector3::Zero())
-    : Mesh(std::move(mesh))
+    : LitMesh(std::move(mesh), reflectance, emission)
   {
-    this->Materials.Reflectance.assign(this->Mesh.FaceCount(), reflectance);
-    this->Materials.Emission.assign(this->Mesh.FaceCount(), emission);
-    this->Rays = std::make_unique<EmbreeRayCaster>(this->Mesh);
   }
 
   std::unique_ptr<MonteCarloReference> Run(const ReferenceSettings& settings) const

@@ -4,6 +4,7 @@
 #include "EmbreeRayCaster.h"
 #include "MeshFixtures.h"
 #include "ProgressiveRadiosity.h"
+#include "SolverFixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -18,25 +19,7 @@ using namespace fcr::fixtures;
 namespace
 {
 
-struct Scene
-{
-  TriangleMesh Mesh;
-  SurfaceMaterials Materials;
-
-  explicit Scene(TriangleMesh mesh, const Vector3& reflectance = Vector3::Constant(0.5),
-    const Vector3& emission = Vector3::Zero())
-    : Mesh(std::move(mesh))
-  {
-    this->Materials.Reflectance.assign(this->Mesh.FaceCount(), reflectance);
-    this->Materials.Emission.assign(this->Mesh.FaceCount(), emission);
-  }
-
-  Vector3 Centroid(Index f) const
-  {
-    const Triangle& t = this->Mesh.Triangles[f];
-    return (this->Mesh.Points[t[0]] + this->Mesh.Points[t[1]] + this->Mesh.Points[t[2]]) / 3.0;
-  }
-};
+using Scene = LitMesh;
 
 /// The room with a floating box and a lamp in the middle of its ceiling.
 Scene Room()
@@ -44,7 +27,7 @@ Scene Room()
   Scene scene(RoomWithFloatingBox(6, 2), Vector3(0.7, 0.5, 0.3));
   for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
   {
-    const Vector3 c = scene.Centroid(f);
+    const Vector3 c = scene.FaceCentroid(f);
     if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
     {
       scene.Materials.Emission[f] = Vector3(10.0, 9.0, 8.0);
@@ -67,7 +50,7 @@ TEST(ProgressiveRadiosity, ClosedFurnaceInACubeRoom)
   TriangleMesh room = Cube(4);
   Flip(room);
   Scene scene(std::move(room), Vector3::Constant(0.5), Vector3::Constant(1.0));
-  const EmbreeRayCaster rays(scene.Mesh);
+  const EmbreeRayCaster& rays = *scene.Rays;
   ProgressiveSettings settings;
   settings.Tolerance = 1e-4;
   ProgressiveRadiosity solver(scene.Mesh, scene.Materials, rays, settings);
@@ -108,7 +91,7 @@ TEST(ProgressiveRadiosity, DirectLightUnderACoaxialDisk)
       scene.Materials.Emission[f] = Vector3(2.0, 1.0, 0.5);
       scene.Materials.Reflectance[f] = Vector3::Zero();
     }
-    const EmbreeRayCaster rays(scene.Mesh);
+    const EmbreeRayCaster& rays = *scene.Rays;
     ProgressiveRadiosity solver(scene.Mesh, scene.Materials, rays, ProgressiveSettings());
     ASSERT_TRUE(solver.Solve());
     const double formFactor = analytic::PointToCoaxialDisk(std::sqrt(lampArea / M_PI), h);
@@ -135,7 +118,7 @@ TEST(ProgressiveRadiosity, DirectLightUnderACoaxialDisk)
 TEST(ProgressiveRadiosity, ShadowsAndTheResultDoesNotDependOnTheThreadCount)
 {
   const Scene scene = Room();
-  const EmbreeRayCaster rays(scene.Mesh);
+  const EmbreeRayCaster& rays = *scene.Rays;
   ProgressiveSettings settings;
   settings.ReceiverSamples = 3;
   settings.Tolerance = 1e-2;
@@ -153,7 +136,7 @@ TEST(ProgressiveRadiosity, ShadowsAndTheResultDoesNotDependOnTheThreadCount)
   double under = 0.0, open = 0.0;
   for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
   {
-    const Vector3 c = scene.Centroid(f);
+    const Vector3 c = scene.FaceCentroid(f);
     if (c.z() < 1e-6)
     {
       const bool shaded = std::abs(c.x() - 0.5) < 0.1 && std::abs(c.y() - 0.5) < 0.1;
@@ -169,7 +152,7 @@ TEST(ProgressiveRadiosity, ShadowsAndTheResultDoesNotDependOnTheThreadCount)
 TEST(ProgressiveRadiosity, ProgressRisesAndAbortStops)
 {
   const Scene scene = Room();
-  const EmbreeRayCaster rays(scene.Mesh);
+  const EmbreeRayCaster& rays = *scene.Rays;
   ProgressiveSettings settings;
   settings.Tolerance = 1e-2;
   std::vector<double> seen;
@@ -194,7 +177,7 @@ TEST(ProgressiveRadiosity, ProgressRisesAndAbortStops)
 TEST(ProgressiveRadiosity, MaximumShotsStopsUnconvergedAndNoEmitterGivesZero)
 {
   Scene scene = Room();
-  const EmbreeRayCaster rays(scene.Mesh);
+  const EmbreeRayCaster& rays = *scene.Rays;
   ProgressiveSettings settings;
   settings.Tolerance = 1e-6;
   settings.MaximumShots = 20;

@@ -19,12 +19,6 @@ using namespace fcr::fixtures;
 namespace
 {
 
-RadiositySettings WithEpsilon(double epsilon)
-{
-  RadiositySettings settings;
-  settings.Epsilon = epsilon;
-  return settings;
-}
 
 /// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
 /// that casts shadows: a closed scene with corners, contact-free occlusion and colour.

@@ -14,12 +14,6 @@ using namespace fcr::fixtures;
 
 namespace
 {
-RadiositySettings WithEpsilon(double epsilon)
-{
-  RadiositySettings settings;
-  settings.Epsilon = epsilon;
-  return settings;
-}
 
 /// The area-weighted mean radiosity (mean of channels) of the faces `select` picks.
 double MeanRadiosity(const SolvedScene& scene, const std::function<bool(Index)>& select)
