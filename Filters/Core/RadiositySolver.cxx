@@ -86,7 +86,7 @@ bool RadiositySolver::WithinBudget(Index e, std::int64_t links)
     return false; // once stopped, stopped: every later decision sees the same solver
   }
   const TransportElement& element = (*this->Hierarchy)[e];
-  const int opened = element.ChildCount > 0 ? 0 : (element.IsCluster() ? 2 : 4);
+  const int opened = element.ChildCount > 0 ? 0 : this->Hierarchy->ChildrenWhenOpen(e);
   if (s.MaximumElements > 0 && this->Hierarchy->Count() + opened > s.MaximumElements)
   {
     this->Stats.BudgetReached = Budget::Elements;
@@ -117,7 +117,7 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
   // Split the larger element; where it may not be split, the other.
   const bool receiverFirst = elements[receiver].Area >= elements[link.Source].Area;
   const Index opened = splitReceiver && (!splitSource || receiverFirst) ? receiver : link.Source;
-  const int children = elements[opened].ChildCount > 0 ? elements[opened].ChildCount : (elements[opened].IsCluster() ? 2 : 4);
+  const int children = elements.ChildrenWhenOpen(opened);
   if (!this->WithinBudget(opened, children - 1))
   {
     elements[receiver].Links.push_back(link);
@@ -157,7 +157,7 @@ bool RadiositySolver::DecideSelf(Index e, std::vector<Pending>& next)
   }
   // Refining a self link links every pair of children, and each child cluster to itself;
   // a face is flat and sends nothing to itself.
-  const int children = elements[e].ChildCount > 0 ? elements[e].ChildCount : (elements[e].IsCluster() ? 2 : 4);
+  const int children = elements.ChildrenWhenOpen(e);
   if (!this->WithinBudget(e, children * children))
   {
     elements[e].SelfLinkOpen = elements[e].SelfErrorFactor > 0.0f;

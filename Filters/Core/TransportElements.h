@@ -104,6 +104,13 @@ public:
   static constexpr Index Root = 0;
 
   bool CanSplit(Index e) const;
+  /// How many children the element has, or would have once opened (clusters split in two, faces
+  /// and sub-faces in four), without opening it.
+  int ChildrenWhenOpen(Index e) const
+  {
+    const TransportElement& element = this->Elements[e];
+    return element.ChildCount > 0 ? element.ChildCount : (element.IsCluster() ? 2 : 4);
+  }
   /// Creates the element's children if they do not exist yet; returns how many it has.
   int Open(Index e);
 
