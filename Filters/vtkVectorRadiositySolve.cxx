@@ -7,6 +7,7 @@
 #include "EmbreeRayCaster.h"
 #include "ProgressiveRadiosity.h"
 #include "RadiositySolver.h"
+#include "SingleFaceForest.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -50,9 +51,9 @@ void AddStatistic(vtkFieldData* fieldData, const char* name, Value value)
   fieldData->AddArray(array);
 }
 
-void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
+void AddStatistics(const fcr::RadiosityStatistics& s, int method, vtkFieldData* fd)
 {
-  AddStatistic<vtkIntArray>(fd, "Method", vtkVectorRadiositySolve::FACE_CLUSTER);
+  AddStatistic<vtkIntArray>(fd, "Method", method);
   AddStatistic<vtkIntArray>(fd, "Iterations", s.Iterations);
   AddStatistic<vtkIntArray>(fd, "RefinementPasses", s.RefinementPasses);
   AddStatistic<vtkIntArray>(fd, "Converged", s.Converged ? 1 : 0);
@@ -69,6 +70,7 @@ void AddStatistics(const fcr::RadiosityStatistics& s, vtkFieldData* fd)
   AddStatistic<vtkTypeInt64Array>(fd, "Links", s.Links);
   AddStatistic<vtkTypeInt64Array>(fd, "SelfLinks", s.SelfLinks);
   AddStatistic<vtkTypeInt64Array>(fd, "RaysCast", s.RaysCast);
+  AddStatistic<vtkTypeInt64Array>(fd, "FacePushes", s.FacePushes);
   AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesTouched", s.HierarchyNodesTouched);
   AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesPresent", s.HierarchyNodesPresent);
   AddStatistic<vtkDoubleArray>(fd, "SetupSeconds", s.SetupSeconds);
@@ -310,7 +312,10 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
 
 const char* vtkVectorRadiositySolve::GetMethodAsString() const
 {
-  return this->Method == FACE_CLUSTER ? "FaceCluster" : this->Method == PROGRESSIVE ? "Progressive" : "unknown";
+  return this->Method == FACE_CLUSTER ? "FaceCluster"
+    : this->Method == VOLUME_CLUSTER   ? "VolumeCluster"
+    : this->Method == PROGRESSIVE      ? "Progressive"
+                                       : "unknown";
 }
 
 const char* vtkVectorRadiositySolve::GetTransferModeAsString() const
@@ -386,16 +391,17 @@ int vtkVectorRadiositySolve::RequestData(
     vtkWarningMacro("The input has no cells; there is nothing to light.");
     return 1;
   }
-  if (this->Method != FACE_CLUSTER && this->Method != PROGRESSIVE)
+  if (this->Method != FACE_CLUSTER && this->Method != VOLUME_CLUSTER && this->Method != PROGRESSIVE)
   {
-    vtkErrorMacro("Unknown Method " << this->Method << ": use 0 (FaceCluster) or 2 (Progressive).");
+    vtkErrorMacro("Unknown Method " << this->Method << ": use 0 (FaceCluster), 1 (VolumeCluster) or 2 (Progressive).");
     return 0;
   }
   if (this->Method == PROGRESSIVE)
   {
     return this->SolveProgressive(input, output);
   }
-  if (!vtkFaceClusterHierarchyArrays::HasHierarchy(input->GetFieldData()))
+  const bool volumeClustering = this->Method == VOLUME_CLUSTER;
+  if (!volumeClustering && !vtkFaceClusterHierarchyArrays::HasHierarchy(input->GetFieldData()))
   {
     vtkErrorMacro("The input has no face cluster hierarchy: apply FaceClusterHierarchy (vtkFaceClusterHierarchy) "
                   "to the mesh first, and solve its output.");
@@ -409,7 +415,15 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("The input cannot be solved: " << problem << ".");
     return 0;
   }
-  if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
+  if (volumeClustering)
+  {
+    tree = fcr::SingleFaceForest(mesh); // HRVC builds its volume clusters over the faces themselves
+    if (this->TransferMode == SCALAR)
+    {
+      vtkWarningMacro("TransferMode applies to Method FaceCluster only; VolumeCluster transfers vectors.");
+    }
+  }
+  else if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
   {
     vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
                   << "FaceClusterHierarchy to this mesh first, and solve its output.");
@@ -427,7 +441,9 @@ int vtkVectorRadiositySolve::RequestData(
     const auto start = std::chrono::steady_clock::now();
     const fcr::EmbreeRayCaster rays(mesh);
     const double raySceneSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fcr::RadiositySolver solver(mesh, tree, materials, rays, this->Settings());
+    fcr::RadiositySettings settings = this->Settings();
+    settings.VolumeClustering = volumeClustering;
+    fcr::RadiositySolver solver(mesh, tree, materials, rays, settings);
     if (!solver.Solve(progress))
     {
       vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
@@ -445,7 +461,7 @@ int vtkVectorRadiositySolve::RequestData(
     // The ray-casting scene is built here, not by the solver; count it as setup.
     fcr::RadiosityStatistics s = solver.Statistics();
     s.SetupSeconds += raySceneSeconds;
-    AddStatistics(s, output->GetFieldData());
+    AddStatistics(s, this->Method, output->GetFieldData());
     if (s.BudgetReached != fcr::Budget::None)
     {
       const char* what = s.BudgetReached == fcr::Budget::Elements

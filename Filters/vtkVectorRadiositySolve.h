@@ -78,24 +78,29 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * The method: FACE_CLUSTER (default), face cluster radiosity over the input's hierarchy; or
-   * PROGRESSIVE, progressive shooting radiosity on the input faces with ray-cast form factors
-   * (for comparison; its cost grows with the square of the face count). Value 1 is kept for a
-   * volume clustering method.
+   * The method: FACE_CLUSTER (default), face cluster radiosity over the input's hierarchy;
+   * VOLUME_CLUSTER, hierarchical radiosity with volume clustering (HRVC: a k-d tree of volume
+   * clusters directly over the input faces, the light pushed down to the faces at every
+   * iteration; needs no hierarchy, for comparison, its cost grows at least linearly with the
+   * face count); or PROGRESSIVE, progressive shooting radiosity on the input faces with
+   * ray-cast form factors (for comparison; its cost grows with the square of the face count).
    */
   enum Methods
   {
     FACE_CLUSTER = 0,
+    VOLUME_CLUSTER = 1,
     PROGRESSIVE = 2
   };
 
   ///@{
   /**
-   * The method, FACE_CLUSTER (default) or PROGRESSIVE; see Methods. Other values are refused.
+   * The method, FACE_CLUSTER (default), VOLUME_CLUSTER or PROGRESSIVE; see Methods. Other
+   * values are refused.
    */
   vtkSetMacro(Method, int);
   vtkGetMacro(Method, int);
   void SetMethodToFaceCluster() { this->SetMethod(FACE_CLUSTER); }
+  void SetMethodToVolumeCluster() { this->SetMethod(VOLUME_CLUSTER); }
   void SetMethodToProgressive() { this->SetMethod(PROGRESSIVE); }
   const char* GetMethodAsString() const;
   ///@}

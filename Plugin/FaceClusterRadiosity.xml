@@ -162,10 +162,14 @@
       <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="FaceCluster"/>
+          <Entry value="1" text="VolumeCluster"/>
           <Entry value="2" text="Progressive"/>
         </EnumerationDomain>
         <Documentation>
-          FaceCluster: face cluster radiosity over the input's hierarchy (the properties below). Progressive:
+          FaceCluster: face cluster radiosity over the input's hierarchy (the properties below). VolumeCluster:
+          hierarchical radiosity with volume clustering (HRVC), the baseline of the face cluster paper: volume
+          clusters built directly over the input faces, the light pushed down to every face at each iteration
+          (no hierarchy needed; the properties below apply, TransferMode excepted). Progressive:
           progressive shooting radiosity on the input faces with ray-cast form factors, the classic baseline
           to compare with (no hierarchy needed; its cost grows with the square of the face count); it lights
           front sides only, and leaves the Transport Elements output empty.

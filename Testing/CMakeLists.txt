@@ -21,7 +21,8 @@ add_executable(fcrCoreTests
   Core/TestRadiositySolver.cxx
   Core/TestRefinedVertexRadiosity.cxx
   Core/TestSolverStability.cxx
-  Core/TestVertexRadiosity.cxx)
+  Core/TestVertexRadiosity.cxx
+  Core/TestVolumeClustering.cxx)
 target_link_libraries(fcrCoreTests PRIVATE fcrCore GTest::gtest_main)
 target_compile_definitions(fcrCoreTests PRIVATE "FCR_TESTING_DATA_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Data\"")
 gtest_discover_tests(fcrCoreTests DISCOVERY_TIMEOUT 60)
@@ -34,7 +35,7 @@ set(fcr_python_env
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages
-    TestRadiosityReference TestMetrics TestProgressiveMethod)
+    TestRadiosityReference TestMetrics TestProgressiveMethod TestVolumeClusterMethod)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

@@ -22,6 +22,7 @@ add_library(fcrCore STATIC
   RadiositySolver.cxx
   RefinedVertexRadiosity.cxx
   SceneMesh.cxx
+  SingleFaceForest.cxx
   TransportElements.cxx
   TriangleMesh.cxx
   VertexRadiosity.cxx

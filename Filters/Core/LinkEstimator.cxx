@@ -47,13 +47,14 @@ void Pairing(int count, std::uint64_t seed, std::array<int, LinkEstimator::Maxim
 
 } // namespace
 
-LinkEstimator::LinkEstimator(
-  const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode, std::uint64_t seed)
+LinkEstimator::LinkEstimator(const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode,
+  std::uint64_t seed, bool volumeClustering)
   : Elements(elements)
   , Rays(rays)
   , Samples(std::clamp(samples, 1, MaximumSamples))
   , Mode(mode)
   , Seed(seed)
+  , VolumeClustering(volumeClustering)
 {
 }
 
@@ -65,6 +66,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   // Each element's own samples, paired differently for every link.
   const Eigen::Vector3f *rp = this->Elements.SamplePoints(receiver), *rn = this->Elements.SampleNormals(receiver);
   const Eigen::Vector3f *sp = this->Elements.SamplePoints(source), *sn = this->Elements.SampleNormals(source);
+  const std::int32_t* sf = this->Elements.SampleFaces(source);
   for (int k = 0; k < n; ++k)
   {
     x[k] = rp[k].cast<double>();
@@ -100,12 +102,14 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     flatArea = this->Elements[e].Area;
   }
 
+  const bool volumeSource = this->VolumeClustering && s.Kind == ElementKind::VolumeCluster;
   std::array<double, MaximumSamples> kernels;
   double sum = 0.0, unoccludedSum = 0.0;
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
   int facing = 0, visible = 0;
   Vector3 directionSum = Vector3::Zero();
   Vector3 lightDirection = Vector3::Zero(); // kernel-weighted: where the light comes from
+  double emissionSeen = 0.0;                 // kernel-weighted emission of the visible source samples
   for (int k = 0; k < n; ++k)
   {
     const Vector3& p = x[k];
@@ -146,6 +150,10 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       {
         ++visible;
         lightDirection += kernel * d.normalized();
+        if (volumeSource)
+        {
+          emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
+        }
       }
     }
     kernels[k] = kernel;
@@ -185,6 +193,38 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   const double formFactorLimit = std::min(1.0, s.Area / r.Area);
   TransportLink& link = estimate.Link;
   link.PartlyOccluded = visible < facing;
+
+  if (this->VolumeClustering && s.Kind == ElementKind::VolumeCluster)
+  {
+    // The source's mean radiosity along the light's direction, calibrated on the receiver's
+    // samples clipped by their own normals (see Estimate's documentation).
+    const Vector3 centroids = s.Centroid - r.Centroid;
+    const Vector3 direction = lightDirection.norm() > 0.0 ? Vector3(lightDirection.normalized())
+      : centroids.norm() > 0.0                             ? Vector3(centroids.normalized())
+                                                           : Vector3::UnitZ();
+    double clipped = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      clipped += std::max(0.0, nx[k].dot(direction));
+    }
+    clipped /= n;
+    const double kernel = std::min(mean, formFactorLimit / s.Area);
+    const double excess = mean - kernel;
+    const double gain = std::min(s.Area * kernel / (visibility * std::max(clipped, 0.05)), 1.0 / visibility);
+    link.Transport = gain * direction;
+    link.Visibility = static_cast<float>(visibility);
+    const double meanEmission = s.Emission.mean();
+    link.EmissionWeight = meanEmission > 0.0 ? static_cast<float>(emissionSeen / (sum * meanEmission)) : 1.0f;
+    double shadingError = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      const double predicted = visibility * std::max(0.0, nx[k].dot(direction)) * gain / s.Area;
+      shadingError += std::abs(predicted - kernels[k]);
+    }
+    shadingError /= n;
+    link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
+    return estimate;
+  }
 
   if (this->Mode == TransferMode::Scalar)
   {

@@ -23,9 +23,10 @@ class LinkEstimator
 public:
   static constexpr int MaximumSamples = 256;
 
-  /// `elements` must carry `samples` sample points per element.
+  /// `elements` must carry `samples` sample points per element. `volumeClustering`: links from
+  /// volume clusters carry their mean radiosity (RadiositySettings::VolumeClustering).
   LinkEstimator(const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode,
-    std::uint64_t seed);
+    std::uint64_t seed, bool volumeClustering = false);
 
   /// Light arriving at `receiver` from `source` (two different elements), from sample pairs
   /// (x on the receiver, y on the source). Where one end is flat, the kernel per sample point
@@ -39,6 +40,13 @@ public:
   /// than the source's radiosity. The error factor, times the source's radiosity, is the
   /// link's error in power (BFA):  A_r A_s (max K - min K + mean |vector prediction - K|),
   /// where the vector's prediction at each receiver sample uses that sample's own normal.
+  ///
+  /// With volume clustering, a link from a volume cluster instead carries m = g d, d the
+  /// direction the light arrives from, and delivers E = v m B to the receiver, B the cluster's
+  /// mean radiosity (its scalar power over its area): the cluster's faces' orientations enter
+  /// through the sampled kernel, not through a power vector that cancels over a closed or
+  /// scattered cluster. g makes the receiver's samples, each clipped by its own normal as the
+  /// faces will be, receive the pairs' mean kernel; g v <= 1, so no face receives more than B.
   LinkEstimate Estimate(Index receiver, Index source) const;
 
   /// For a cluster's self link: A times its self form factor (sampled over pairs of its own
@@ -52,6 +60,7 @@ private:
   const int Samples;
   const TransferMode Mode;
   const std::uint64_t Seed;
+  const bool VolumeClustering;
 };
 
 } // namespace fcr

@@ -37,6 +37,13 @@ struct RadiositySettings
   /// their normal points to.
   bool TwoSided = false;
   TransferMode Mode = TransferMode::Vector;
+  /// Hierarchical radiosity with volume clustering (HRVC), the baseline of the paper: meant for
+  /// a SingleFaceForest, so the volume clusters lie directly over the faces. A volume cluster
+  /// sends its mean radiosity through its faces' own orientations (sampled per link), and one
+  /// that ends the element hierarchy pushes its irradiance to every face it holds at every
+  /// push-pull to learn its power: O(faces) per iteration, where a face cluster's power vector
+  /// costs O(1). Vector transfer only (Mode is ignored).
+  bool VolumeClustering = false;
   /// 0: one thread per core. The result does not depend on it.
   unsigned ThreadCount = 0;
   /// Seeds the sample patterns; the same seed gives the same result bit for bit.
@@ -89,6 +96,9 @@ struct RadiosityStatistics
   std::int64_t Links = 0;        ///< links in the final solution
   std::int64_t SelfLinks = 0;    ///< self links still open at the end (transfer within a cluster)
   std::int64_t RaysCast = 0;
+  /// Faces visited to learn the power of leaf volume clusters, over all push-pulls (volume
+  /// clustering only; 0 for face clusters, whose power vectors make this unnecessary).
+  std::int64_t FacePushes = 0;
 
   std::int64_t HierarchyNodesTouched = 0; ///< face cluster tree nodes that became elements
   std::int64_t HierarchyNodesPresent = 0; ///< nodes of the face cluster tree

@@ -29,6 +29,16 @@ Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
   return rho.cwiseProduct(h) + e;
 }
 
+/// Volume clustering transfers vectors only.
+RadiositySettings Checked(RadiositySettings settings)
+{
+  if (settings.VolumeClustering)
+  {
+    settings.Mode = TransferMode::Vector;
+  }
+  return settings;
+}
+
 } // namespace
 
 RadiositySolver::RadiositySolver(const TriangleMesh& mesh, const FaceClusterTree& tree,
@@ -37,7 +47,7 @@ RadiositySolver::RadiositySolver(const TriangleMesh& mesh, const FaceClusterTree
   , Tree(tree)
   , Materials(materials)
   , Rays(rays)
-  , Settings(settings)
+  , Settings(Checked(settings))
 {
 }
 
@@ -46,7 +56,11 @@ RadiositySolver::~RadiositySolver() = default;
 double RadiositySolver::SourceRadiosity(Index e) const
 {
   const TransportElement& element = (*this->Hierarchy)[e];
-  return element.Area > 0.0 ? element.ScalarPower.mean() / element.Area : 0.0;
+  const double mean = element.Area > 0.0 ? element.ScalarPower.mean() / element.Area : 0.0;
+  // A volume cluster's faces differ in radiosity: judge its links by the brightest one (see
+  // TransportElement::PeakRadiosity).
+  const bool volume = this->Settings.VolumeClustering && element.Kind == ElementKind::VolumeCluster;
+  return volume ? std::max(mean, static_cast<double>(element.PeakRadiosity)) : mean;
 }
 
 void RadiositySolver::OpenWithEstimate(Index e)
@@ -75,6 +89,9 @@ void RadiositySolver::OpenWithEstimate(Index e)
     const Vector3 b = Reflect(child.Reflectance, irradiance, child.Emission);
     child.ScalarPower = child.Area * b;
     child.Power = child.NormalSum * b.transpose();
+    child.PeakRadiosity = static_cast<float>(child.IsCluster()
+        ? child.PeakEmission + child.Reflectance.cwiseProduct(irradiance).mean()
+        : b.mean());
   }
 }
 
@@ -273,6 +290,7 @@ void RadiositySolver::Gather()
 {
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  const bool volumeClustering = this->Settings.VolumeClustering;
   ParallelFor(
     elements.Count(),
     [&](std::int64_t begin, std::int64_t end) {
@@ -299,6 +317,16 @@ void RadiositySolver::Gather()
           if (flat && normal.dot(m) <= 0.0)
           {
             continue; // the source lies behind this flat receiver
+          }
+          if (volumeClustering && s.Kind == ElementKind::VolumeCluster)
+          {
+            if (s.Area > 0.0)
+            {
+              // E = v m B (LinkEstimator), B with the emission the link's samples see.
+              const Vector3 b = s.ScalarPower / s.Area + (link.EmissionWeight - 1.0) * s.Emission;
+              gathered.Add(m, link.Visibility * b.cwiseMax(0.0));
+            }
+            continue;
           }
           const Vector3 toward = (-(s.Power.transpose() * m)).cwiseMax(0.0);
           gathered.Add(m, link.Visibility * toward);
@@ -336,6 +364,11 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
   TransportElement& element = elements[e];
   DirectionalIrradiance total = above;
   total += element.Irradiance;
+  if (element.IsLeaf() && element.Kind == ElementKind::VolumeCluster && this->Settings.VolumeClustering)
+  {
+    this->PushToFaces(element, total);
+    return;
+  }
   if (element.IsLeaf())
   {
     Vector3 h = Vector3::Zero();
@@ -359,25 +392,52 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
       const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
+      element.PeakRadiosity = static_cast<float>(b.mean());
       return;
     }
     const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
     element.Power = element.NormalSum * b.transpose();
     element.ScalarPower = element.Area * b;
+    element.PeakRadiosity = static_cast<float>(b.mean());
     return;
   }
   Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
   Vector3 scalarPower = Vector3::Zero();
+  float peak = 0.0f;
   for (int i = 0; i < element.ChildCount; ++i)
   {
     const Index child = element.FirstChild + i;
     this->PushPull(child, total);
     power += elements[child].Power;
     scalarPower += elements[child].ScalarPower;
+    peak = std::max(peak, elements[child].PeakRadiosity);
   }
   TransportElement& again = elements[e];
   again.Power = power;
   again.ScalarPower = scalarPower;
+  again.PeakRadiosity = peak;
+}
+
+void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIrradiance& total)
+{
+  const TransportElements& elements = *this->Hierarchy;
+  Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
+  Vector3 scalarPower = Vector3::Zero();
+  double peak = 0.0;
+  for (Index s = element.Begin; s < element.End; ++s)
+  {
+    const Index f = elements.Volumes.SolverFaces[s];
+    const Vector3 normal = element.Side * elements.FaceNormals[f];
+    const double area = elements.CumulativeArea[s + 1] - elements.CumulativeArea[s];
+    const Vector3 b = Reflect(this->Materials.Reflectance[f], total.Received(normal), this->Materials.Emission[f]);
+    scalarPower += area * b;
+    power += (area * normal) * b.transpose();
+    peak = std::max(peak, b.mean());
+  }
+  element.Power = power;
+  element.ScalarPower = scalarPower;
+  element.PeakRadiosity = static_cast<float>(peak);
+  this->Stats.FacePushes += element.End - element.Begin;
 }
 
 void RadiositySolver::PostProcess()
@@ -528,7 +588,8 @@ bool RadiositySolver::Solve(const Progress& progress)
   this->Hierarchy = std::make_unique<TransportElements>(this->Mesh, this->Tree, this->Materials,
     this->Settings.MinimumAreaFraction * totalArea, this->Settings.TwoSided, samples, this->Settings.Seed);
   this->Estimator =
-    std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed);
+    std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed,
+      this->Settings.VolumeClustering);
   TransportElements& elements = *this->Hierarchy;
   this->PushPull(TransportElements::Root, DirectionalIrradiance());
   if (elements[TransportElements::Root].IsCluster())

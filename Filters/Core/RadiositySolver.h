@@ -81,6 +81,8 @@ private:
   bool WithinBudget(Index e, std::int64_t links);
   void Gather();
   void PushPull(Index e, const DirectionalIrradiance& above);
+  /// Volume clustering: a leaf cluster's power from all its faces, each lit by `total`.
+  void PushToFaces(TransportElement& element, const DirectionalIrradiance& total);
   void PostProcess();
 
   const TriangleMesh& Mesh;

@@ -98,12 +98,14 @@ Index TransportElements::Append(TransportElement&& element, Index parent)
   this->Elements.push_back(std::move(element));
   const Index e = this->Count() - 1;
   std::vector<Vector3> points(this->SamplesPerElement), normals(this->SamplesPerElement);
+  std::vector<Index> faces(this->SamplesPerElement);
   std::uint64_t state = this->SampleSeed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(e + 1));
-  this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data());
+  this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data(), faces.data());
   for (int k = 0; k < this->SamplesPerElement; ++k)
   {
     this->Points.push_back(points[k].cast<float>());
     this->Normals.push_back(normals[k].cast<float>());
+    this->Faces.push_back(static_cast<std::int32_t>(faces[k]));
   }
   return e;
 }
@@ -136,6 +138,11 @@ Index TransportElements::AddFromVolumeChild(const VolumeClusterTree::Child& chil
   element.Centroid = this->Volumes.Centroid[child.Id];
   element.Radius = this->Volumes.Radius[child.Id];
   this->SetMaterialsFromRange(element);
+  for (Index s = element.Begin; s < element.End; ++s)
+  {
+    element.PeakEmission =
+      std::max(element.PeakEmission, static_cast<float>(this->Materials.Emission[this->Volumes.SolverFaces[s]].mean()));
+  }
   return this->Append(std::move(element), parent);
 }
 
@@ -278,7 +285,7 @@ std::array<std::array<float, 3>, 3> TransportElements::Barycentric(Index e) cons
   }
 }
 
-void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals) const
+void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces) const
 {
   // Rank-1 lattice of the R2 sequence (plastic constant), shifted by a random offset:
   // stratified like a grid for any count, and decorrelated between links.
@@ -294,6 +301,10 @@ void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* 
     {
       points[k] = PointOnTriangle(c[0], c[1], c[2], Fraction(0.5 + k * alpha1 + shift1), Fraction(0.5 + k * alpha2 + shift2));
       normals[k] = normal;
+      if (faces)
+      {
+        faces[k] = element.Node;
+      }
     }
     return;
   }
@@ -312,6 +323,10 @@ void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* 
     points[k] = PointOnTriangle(this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u,
       Fraction(0.5 + k * alpha2 + shift2));
     normals[k] = element.Side * this->FaceNormals[face];
+    if (faces)
+    {
+      faces[k] = face;
+    }
   }
 }
 

@@ -39,6 +39,11 @@ struct TransportLink
   /// The link's error per unit radiosity of its source (area^2 times kernel spread).
   float ErrorFactor = 0.0f;
   bool PartlyOccluded = false;
+  /// Volume clustering, links from a volume cluster: the emission the link's visible sample
+  /// pairs see (kernel-weighted), over the cluster's mean emission; 1 elsewhere. A lamp fills
+  /// a small part of its cluster, and the mean radiosity alone would spread its light over
+  /// faces the receiver does not see.
+  float EmissionWeight = 1.0f;
 };
 
 /// Per-face material, linear in each of the three colour channels.
@@ -73,6 +78,12 @@ struct TransportElement
   double Radius = 0.0; ///< of a sphere around the centroid holding the element
   Vector3 Reflectance = Vector3::Zero(); ///< area-weighted mean
   Vector3 Emission = Vector3::Zero();    ///< area-weighted mean
+  /// Volume clusters: the largest mean emission of their faces. With volume clustering the
+  /// solver also tracks the brightest face's radiosity below each element: a small lamp in a
+  /// big cluster hides behind the cluster's mean radiosity, and the part of the cluster the
+  /// lamp occludes (the ceiling above it) would take half its light.
+  float PeakEmission = 0.0f;
+  float PeakRadiosity = 0.0f;
 
   /// Irradiance gathered over this element's own links, by direction class. What reaches its
   /// faces adds its ancestors' (push-pull and post-processing carry that down).
@@ -116,13 +127,15 @@ public:
 
   /// `count` points on the element, distributed by area (stratified, scrambled by `seed`), with
   /// the normal of the face each lies on (times the element's side).
-  void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals) const;
+  void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces = nullptr) const;
 
   /// The element's own sample points and their normals (SamplesPerElement of each), fixed when
   /// it was created: sampling a big cluster walks cold memory (its faces by area), so each
   /// element does it once, not once per link. Valid until the next element is created.
   const Eigen::Vector3f* SamplePoints(Index e) const { return this->Points.data() + e * this->SamplesPerElement; }
   const Eigen::Vector3f* SampleNormals(Index e) const { return this->Normals.data() + e * this->SamplesPerElement; }
+  /// The input face each of the element's sample points lies on.
+  const std::int32_t* SampleFaces(Index e) const { return this->Faces.data() + e * this->SamplesPerElement; }
   const int SamplesPerElement;
 
   /// The corners of a face or sub-face element.
@@ -154,6 +167,7 @@ private:
   const std::uint64_t SampleSeed;
   LargeVector<Eigen::Vector3f> Points;
   LargeVector<Eigen::Vector3f> Normals;
+  LargeVector<std::int32_t> Faces;
   std::deque<std::array<Vector3, 3>> SubTriangles;
   /// Per solver position: running sums of A rho and A e.
   LargeVector<Vector3> CumulativeReflectedArea;

@@ -2,9 +2,13 @@
 // Builds the hierarchy, materials and ray caster of a test mesh and runs the solver on it.
 
 #include "EmbreeRayCaster.h"
+#include "MeshFixtures.h"
 #include "FaceClusterBuilder.h"
 #include "RadiositySolver.h"
+#include "SingleFaceForest.h"
 
+#include <cmath>
+#include <cstdio>
 #include <memory>
 #include <stdexcept>
 
@@ -59,7 +63,113 @@ struct SolvedScene : LitMesh
     this->Solver->Solve();
     return *this->Solver;
   }
+
+  /// The same scene by hierarchical radiosity with volume clustering (HRVC): volume clusters
+  /// directly over the faces, no face clusters.
+  const RadiositySolver& SolveWithVolumeClusters(RadiositySettings settings = RadiositySettings())
+  {
+    this->Forest = SingleFaceForest(this->Mesh);
+    settings.VolumeClustering = true;
+    this->Solver = std::make_unique<RadiositySolver>(this->Mesh, this->Forest, this->Materials, *this->Rays, settings);
+    this->Solver->Solve();
+    return *this->Solver;
+  }
+
+private:
+  FaceClusterTree Forest;
 };
+
+/// A 6 x 6 x 3 room seen from inside (16 x 16 squares per side), floor at z = 0.
+inline TriangleMesh WideRoom()
+{
+  TriangleMesh room = Cube(16);
+  Flip(room);
+  for (Vector3& p : room.Points)
+  {
+    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
+  }
+  return room;
+}
+
+/// A unit cube room seen from inside (n x n squares per side), with a square lamp in the ceiling,
+/// a red wall and a floating box that casts shadows: a closed scene with corners, contact-free
+/// occlusion and colour.
+inline SolvedScene Room(int n)
+{
+  TriangleMesh room = Cube(n);
+  Flip(room);
+  const Index walls = room.FaceCount();
+  TriangleMesh box = Cube(2);
+  for (Vector3& p : box.Points)
+  {
+    p = Vector3(0.35, 0.35, 0.3) + 0.3 * p;
+  }
+  Append(room, box, Vector3::Zero());
+  SolvedScene scene(std::move(room), Vector3(0.7, 0.5, 0.3));
+  for (Index f = 0; f < walls; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f);
+    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
+    {
+      scene.Materials.Emission[f] = Vector3(10.0, 9.0, 8.0);
+    }
+    if (c.x() < 1e-3)
+    {
+      scene.Materials.Reflectance[f] = Vector3(0.8, 0.1, 0.1); // a red wall
+    }
+  }
+  return scene;
+}
+
+/// The inside of a unit sphere (rho 0.5) whose cap z > 0.8 emits 10: every face's exact
+/// radiosity is its emission plus `reflected` = rho mean(E) / (1 - rho) (the sphere property).
+inline SolvedScene SphereWithEmittingCap(int subdivisions, double& reflected)
+{
+  SolvedScene scene(InwardSphere(subdivisions), Vector3::Constant(0.5));
+  double area = 0.0, emitted = 0.0;
+  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
+  {
+    const bool cap = scene.FaceCentroid(f).z() > 0.8;
+    scene.Materials.Emission[f] = Vector3::Constant(cap ? 10.0 : 0.0);
+    area += scene.Mesh.Area(f);
+    emitted += scene.Mesh.Area(f) * (cap ? 10.0 : 0.0);
+  }
+  reflected = 0.5 * (emitted / area) / (1.0 - 0.5);
+  return scene;
+}
+
+/// A lamp disk of radius 1 facing down at height h (emission (2, 1, 0.5), black) over a small
+/// receiver square at the origin, the only surface that reflects (0.5). `lampArea`: the polygon's
+/// area, as the disk radius the formula should see; the lamp's faces come first.
+inline SolvedScene DiskOverReceiver(double h, double& lampArea, Index& lampFaces)
+{
+  TriangleMesh mesh = Disk(1.0, 24, h, true);
+  lampArea = 0.0;
+  for (Index f = 0; f < mesh.FaceCount(); ++f)
+  {
+    lampArea += mesh.Area(f);
+  }
+  lampFaces = mesh.FaceCount();
+  Append(mesh, Grid(4, 0.02), Vector3(-0.01, -0.01, 0.0));
+  SolvedScene scene(std::move(mesh), Vector3::Zero());
+  for (Index f = 0; f < lampFaces; ++f)
+  {
+    scene.Materials.Emission[f] = Vector3(2.0, 1.0, 0.5);
+  }
+  for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
+  {
+    scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
+  }
+  return scene;
+}
+
+/// Prints a measured error with the solve's size, so the test log keeps the numbers.
+inline void Measured(const char* what, double value, const RadiositySolver& solver)
+{
+  const RadiosityStatistics& s = solver.Statistics();
+  std::printf("[ measured ] %s %.5f (%lld leaves, %lld links, %.2f s refine)\n", what, value, (long long)s.LeafElements,
+    (long long)s.Links, s.RefineSeconds);
+}
 
 inline RadiositySettings WithEpsilon(double epsilon)
 {

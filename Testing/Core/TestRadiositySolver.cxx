@@ -16,61 +16,6 @@
 using namespace fcr;
 using namespace fcr::fixtures;
 
-namespace
-{
-
-
-/// A unit cube room seen from inside, with a square lamp in the ceiling and a floating box
-/// that casts shadows: a closed scene with corners, contact-free occlusion and colour.
-/// A 6 x 6 x 3 room seen from inside (16 x 16 squares per side), floor at z = 0.
-TriangleMesh WideRoom()
-{
-  TriangleMesh room = Cube(16);
-  Flip(room);
-  for (Vector3& p : room.Points)
-  {
-    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
-  }
-  return room;
-}
-
-/// Prints a measured error with the solve's size, so the test log keeps the numbers.
-void Measured(const char* what, double value, const RadiositySolver& solver)
-{
-  const RadiosityStatistics& s = solver.Statistics();
-  std::printf("[ measured ] %s %.5f (%lld leaves, %lld links, %.2f s refine)\n", what, value, (long long)s.LeafElements,
-    (long long)s.Links, s.RefineSeconds);
-}
-
-SolvedScene Room(int n)
-{
-  TriangleMesh room = Cube(n);
-  Flip(room);
-  const Index walls = room.FaceCount();
-  TriangleMesh box = Cube(2);
-  for (Vector3& p : box.Points)
-  {
-    p = Vector3(0.35, 0.35, 0.3) + 0.3 * p;
-  }
-  Append(room, box, Vector3::Zero());
-  SolvedScene scene(std::move(room), Vector3(0.7, 0.5, 0.3));
-  for (Index f = 0; f < walls; ++f)
-  {
-    const Vector3 c = scene.FaceCentroid(f);
-    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
-    {
-      scene.Materials.Emission[f] = Vector3(10.0, 9.0, 8.0);
-    }
-    if (c.x() < 1e-3)
-    {
-      scene.Materials.Reflectance[f] = Vector3(0.8, 0.1, 0.1); // a red wall
-    }
-  }
-  return scene;
-}
-
-} // namespace
-
 TEST(RadiositySolver, ClosedFurnaceIsUniformEverywhere)
 {
   // Uniform emission e and reflectance rho inside a closed surface: B = e / (1 - rho).
@@ -95,17 +40,9 @@ TEST(RadiositySolver, SpherePropertyWithAnEmittingCap)
   // Inside a sphere every pair of points exchanges light with kernel 1 / (4 pi R^2), so for
   // uniform rho and any emission E(x): B(x) = E(x) + rho mean(E) / (1 - rho). One mesh,
   // lit only through self links of its own clusters.
-  SolvedScene scene(InwardSphere(6), Vector3::Constant(0.5));
+  double reflected = 0.0;
+  SolvedScene scene = SphereWithEmittingCap(6, reflected);
   ASSERT_GE(scene.Mesh.FaceCount(), 80000);
-  double area = 0.0, emitted = 0.0;
-  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
-  {
-    const bool cap = scene.FaceCentroid(f).z() > 0.8;
-    scene.Materials.Emission[f] = Vector3::Constant(cap ? 10.0 : 0.0);
-    area += scene.Mesh.Area(f);
-    emitted += scene.Mesh.Area(f) * (cap ? 10.0 : 0.0);
-  }
-  const double reflected = 0.5 * (emitted / area) / (1.0 - 0.5);
   const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-6));
   double meanError = 0.0;
   for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
@@ -129,24 +66,9 @@ TEST(RadiositySolver, DirectLightUnderACoaxialDisk)
   // that reflects): irradiance M R^2 / (R^2 + h^2).
   for (const double h : { 0.5, 1.0, 2.0 })
   {
-    TriangleMesh mesh = Disk(1.0, 24, h, true);
-    // The polygon's area, as the disk radius the formula should see.
     double lampArea = 0.0;
-    for (Index f = 0; f < mesh.FaceCount(); ++f)
-    {
-      lampArea += mesh.Area(f);
-    }
-    const Index lampFaces = mesh.FaceCount();
-    Append(mesh, Grid(4, 0.02), Vector3(-0.01, -0.01, 0.0));
-    SolvedScene scene(std::move(mesh), Vector3::Zero());
-    for (Index f = 0; f < lampFaces; ++f)
-    {
-      scene.Materials.Emission[f] = Vector3(2.0, 1.0, 0.5);
-    }
-    for (Index f = lampFaces; f < scene.Mesh.FaceCount(); ++f)
-    {
-      scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
-    }
+    Index lampFaces = 0;
+    SolvedScene scene = DiskOverReceiver(h, lampArea, lampFaces);
     // The receiver takes a tiny share of the lamp's power, and the link error is judged
     // against the whole scene's: a small epsilon for 1% on it.
     const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-7));

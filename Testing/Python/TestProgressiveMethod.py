@@ -63,8 +63,8 @@ class Progressive(unittest.TestCase):
 
     def test_settings_refused_or_warned(self):
         lit = meshes.lit_sphere(12)
-        _, messages = solve(lit, quiet=True, Method=1)
-        self.assertTrue(any("Unknown Method 1" in m for m in messages.errors), messages.errors)
+        _, messages = solve(lit, quiet=True, Method=3)
+        self.assertTrue(any("Unknown Method 3" in m for m in messages.errors), messages.errors)
         solver, messages = solve(lit, quiet=True, Method=vtkVectorRadiositySolve.PROGRESSIVE, TwoSided=True)
         self.assertTrue(any("TwoSided applies to Method FaceCluster only" in m for m in messages.warnings))
         self.assertIsNotNone(solver.GetOutput().GetCellData().GetArray("Radiosity"))

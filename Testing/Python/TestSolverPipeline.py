@@ -22,7 +22,7 @@ from pipelines import solve, statistic, with_hierarchy
 STATISTICS = [
     "Method", "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
-    "SelfLinks", "RaysCast", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
+    "SelfLinks", "RaysCast", "FacePushes", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual",
 ]

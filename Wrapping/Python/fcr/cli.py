@@ -156,6 +156,8 @@ def _solve(args):
     solver.SetMaximumLinks(args.max_links)
     solver.SetTimeLimit(args.time_limit)
     progressive = args.method == "progressive"
+    if args.method == "volumecluster":
+        solver.SetMethodToVolumeCluster()
     if progressive:
         if args.elements or args.elements_png:
             print("error: --method progressive has no transport elements; leave out --elements and --elements-png",
@@ -380,9 +382,11 @@ def build_parser():
                        help=f"gather sweeps at most (default {solver_defaults.GetMaximumIterations()})")
     solve.add_argument("--two-sided", action="store_true",
                        help="faces emit and reflect on both sides (adds RadiosityBack, IrradianceBack)")
-    solve.add_argument("--method", choices=("facecluster", "progressive"), default="facecluster",
-                       help="face cluster radiosity (default), or progressive shooting radiosity on the input faces, "
-                            "the baseline (Documentation/methods.md; slow: its cost grows with the square of the faces)")
+    solve.add_argument("--method", choices=("facecluster", "volumecluster", "progressive"), default="facecluster",
+                       help="face cluster radiosity (default); hierarchical radiosity with volume clustering (HRVC), "
+                            "the paper's baseline (its cost grows with the faces); or progressive shooting radiosity "
+                            "on the input faces (slow: its cost grows with the square of the faces); "
+                            "Documentation/methods.md")
     solve.add_argument("--progressive-tolerance", type=float, default=solver_defaults.GetProgressiveTolerance(),
                        help="with --method progressive: stop when the unshot power is below this fraction of the "
                             f"emitted power (default {solver_defaults.GetProgressiveTolerance()})")
