@@ -125,7 +125,7 @@ TEST(VolumeClustering, AHangingLampLightsAClosedRoomWithoutLoss)
 {
   // A lamp just below the ceiling shares its volume clusters with the ceiling it hides. The
   // cluster's mean radiosity alone spread the lamp's light over that hidden ceiling: 14% and 10%
-  // of it were lost at Epsilon 1e-3 and 1e-4 (1.5% and 1.7% now; face clusters 0.1%). No
+  // of it were lost at Epsilon 1e-3 and 1e-4 (2.3% and 1.1% now; face clusters 0.1%). No
   // reflection: everything emitted is absorbed.
   TriangleMesh room = Cube(16);
   Flip(room);
