@@ -35,7 +35,8 @@ set(fcr_python_env
 foreach (test IN ITEMS TestHierarchyPipeline TestHierarchyBadInput TestHierarchyFiles TestSolverPipeline TestSolverBadInput TestRadiosityToPoints
     TestCommandLine TestMeshFiles TestSceneSource
     TestClusterImage TestRefinedMesh TestRadiosityImages
-    TestRadiosityReference TestMetrics TestProgressiveMethod TestVolumeClusterMethod)
+    TestRadiosityReference TestMetrics TestProgressiveMethod TestVolumeClusterMethod
+    TestSpaceFilling)
   add_test(NAME Python.${test}
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/${test}.py"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")

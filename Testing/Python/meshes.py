@@ -231,3 +231,57 @@ def differences(before, after, ignore=()):
             if a is None or b is None or not same(vtk_to_numpy(a), vtk_to_numpy(b)):
                 found.append(f"{where} {name}")
     return found
+
+
+def tree_in_room(leaves=2000, seed=1, n=8):
+    """A "tree": `leaves` small triangles (about 4 cm, random orientation, one-sided) in a ball of
+    radius 0.4 around (0, 0, 0.8), in a closed 2 m room (n x n squares per side, grey 0.5, facing
+    in) with a 0.6 m square lamp (20) in the ceiling: disconnected, space-filling geometry, the
+    face cluster paper's stated weakness. Leaves green (0.2, 0.6, 0.2)."""
+    import numpy as np
+    from vtkmodules.vtkCommonDataModel import vtkCellArray as _Cells
+    rng = np.random.default_rng(seed)
+    pts, tris, refl, emit = [], [], [], []
+    def quad_grid(origin, u, v, normal_in, lamp=False):
+        base = len(pts)
+        for j in range(n + 1):
+            for i in range(n + 1):
+                pts.append(origin + u * i / n + v * j / n)
+        for j in range(n):
+            for i in range(n):
+                a, b, c, d = base + j*(n+1)+i, base + j*(n+1)+i+1, base + (j+1)*(n+1)+i+1, base + (j+1)*(n+1)+i
+                for t in ((a, b, c), (a, c, d)):
+                    p = [pts[k] for k in t]
+                    nn = np.cross(p[1]-p[0], p[2]-p[0])
+                    if np.dot(nn, normal_in) < 0: t = (t[0], t[2], t[1])
+                    tris.append(t)
+                    cen = sum(p) / 3
+                    is_lamp = lamp and abs(cen[0]) < 0.3 and abs(cen[1]) < 0.3
+                    refl.append((0.5, 0.5, 0.5)); emit.append((20.0, 20.0, 20.0) if is_lamp else (0, 0, 0))
+    L = 1.0
+    O = np.array
+    quad_grid(O([-L,-L,0.]), O([2*L,0,0]), O([0,2*L,0]), O([0,0,1.]))
+    quad_grid(O([-L,-L,2*L]), O([2*L,0,0]), O([0,2*L,0]), O([0,0,-1.]), lamp=True)
+    quad_grid(O([-L,-L,0.]), O([2*L,0,0]), O([0,0,2*L]), O([0,1.,0]))
+    quad_grid(O([-L,L,0.]), O([2*L,0,0]), O([0,0,2*L]), O([0,-1.,0]))
+    quad_grid(O([-L,-L,0.]), O([0,2*L,0]), O([0,0,2*L]), O([1.,0,0]))
+    quad_grid(O([L,-L,0.]), O([0,2*L,0]), O([0,0,2*L]), O([-1.,0,0]))
+    for k in range(leaves):
+        while True:
+            c = rng.uniform(-0.4, 0.4, 3)
+            if np.linalg.norm(c) < 0.4: break
+        c = c + O([0, 0, 0.8])
+        base = len(pts)
+        for i in range(3):
+            pts.append(c + rng.normal(size=3) * 0.03)
+        tris.append((base, base+1, base+2)); refl.append((0.2, 0.6, 0.2)); emit.append((0, 0, 0))
+    mesh = vtkPolyData(); p = vtkPoints()
+    for q in pts: p.InsertNextPoint(*q)
+    cells = _Cells()
+    for t in tris: cells.InsertNextCell(3, list(t))
+    mesh.SetPoints(p); mesh.SetPolys(cells)
+    for name, vals in (("Reflectance", refl), ("Emission", emit)):
+        a = vtkDoubleArray(); a.SetName(name); a.SetNumberOfComponents(3)
+        for v in vals: a.InsertNextTuple(v)
+        mesh.GetCellData().AddArray(a)
+    return mesh

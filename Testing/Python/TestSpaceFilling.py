@@ -1,0 +1,57 @@
+"""Space-filling and disconnected geometry (issue 6), the face cluster paper's stated weakness: a
+pile of separate pebbles (vtkRadiositySceneSource) and a "tree" of randomly oriented small
+triangles in a closed room (meshes.tree_in_room). Face cluster radiosity may lose its speed
+advantage there, but must not be less accurate than hierarchical radiosity with volume
+clustering (Method VolumeCluster): both at the default Epsilon, against a Monte Carlo reference
+(vtkRadiosityReference, 256 paths per face, emitters left out)."""
+import unittest
+
+from fcr import metrics, vtkRadiosityReference, vtkVectorRadiositySolve
+from fcr.scenes import make_scene
+
+import meshes
+from pipelines import solve, statistic, with_hierarchy
+
+# Measured (errors are deterministic; the reference's own noise L1 0.017 / 0.018):
+#   pebbles (300, 4,000 faces):   FaceCluster L1 0.082, VolumeCluster 0.143
+#   tree (2,000 leaves, 2,768 faces): FaceCluster L1 0.046, VolumeCluster 0.048
+BOUNDS = {"pebbles": 0.10, "tree": 0.06}
+MARGIN = 0.005  # FaceCluster may trail VolumeCluster by this much at most
+
+
+def scene(name):
+    if name == "tree":
+        return meshes.tree_in_room(2000)
+    source = make_scene("pebbles", faces=4000, pebbles=300)
+    source.Update()
+    return source.GetOutput()
+
+
+class SpaceFilling(unittest.TestCase):
+    def check(self, name):
+        mesh = scene(name)
+        reference = vtkRadiosityReference()
+        reference.SetInputData(mesh)
+        reference.SetPathsPerFace(256)
+        reference.Update()
+        face_cluster, _ = solve(with_hierarchy(mesh))
+        volume_cluster, _ = solve(mesh, Method=vtkVectorRadiositySolve.VOLUME_CLUSTER)
+        errors = {}
+        for method, solver in (("FaceCluster", face_cluster), ("VolumeCluster", volume_cluster)):
+            e = metrics.radiosity_errors(solver.GetOutput(), reference.GetOutput(), exclude_emitters="Emission")
+            errors[method] = e
+            print(f"{name} ({mesh.GetNumberOfCells()} faces), {method}: L1 {e.l1:.4f}, L2 {e.l2:.4f} "
+                  f"(reference noise L1 {e.reference_noise_l1:.4f}); {statistic(solver.GetOutput(), 'Links')} links")
+        self.assertLess(errors["FaceCluster"].l1, BOUNDS[name])
+        self.assertLessEqual(errors["FaceCluster"].l1, errors["VolumeCluster"].l1 + MARGIN)
+        self.assertLessEqual(errors["FaceCluster"].l2, errors["VolumeCluster"].l2 + MARGIN)
+
+    def test_pebbles(self):
+        self.check("pebbles")
+
+    def test_tree(self):
+        self.check("tree")
+
+
+if __name__ == "__main__":
+    unittest.main()
