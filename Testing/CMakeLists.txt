@@ -13,6 +13,7 @@ add_executable(fcrCoreTests
   Core/TestFaceClusterTree.cxx
   Core/TestFaceClusterTreeDecoding.cxx
   Core/TestMuseumScene.cxx
+  Core/TestMethodStability.cxx
   Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
   Core/TestPebblePileScene.cxx

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -161,6 +162,51 @@ inline SolvedScene DiskOverReceiver(double h, double& lampArea, Index& lampFaces
     scene.Materials.Reflectance[f] = Vector3::Constant(0.5);
   }
   return scene;
+}
+
+/// The area-weighted mean radiosity (mean of channels) of the faces `select` picks.
+inline double MeanRadiosity(
+  const TriangleMesh& mesh, const LargeVector<Vector3>& radiosity, const std::function<bool(Index)>& select)
+{
+  double sum = 0.0, area = 0.0;
+  for (Index f = 0; f < mesh.FaceCount(); ++f)
+  {
+    if (select(f))
+    {
+      sum += mesh.Area(f) * radiosity[f].mean();
+      area += mesh.Area(f);
+    }
+  }
+  return area > 0.0 ? sum / area : 0.0;
+}
+
+/// The same, of the scene's last solve.
+inline double MeanRadiosity(const SolvedScene& scene, const std::function<bool(Index)>& select)
+{
+  return MeanRadiosity(scene.Mesh, scene.Solver->Radiosity, select);
+}
+
+/// A closed room [0,1]^3 seen from inside, n x n squares per side, shifted by `offset`.
+inline TriangleMesh RoomAt(int n, const Vector3& offset)
+{
+  TriangleMesh room = Cube(n);
+  Flip(room);
+  TriangleMesh placed;
+  Append(placed, room, offset);
+  return placed;
+}
+
+/// Emission on the ceiling faces of the room at `offset` within 0.2 of its centre line.
+inline void LightTheCeiling(LitMesh& scene, const Vector3& offset, Index begin, Index end)
+{
+  for (Index f = begin; f < end; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f) - offset;
+    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
+    {
+      scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
+    }
+  }
 }
 
 /// Prints a measured error with the solve's size, so the test log keeps the numbers.

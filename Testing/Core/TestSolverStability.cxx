@@ -12,48 +12,6 @@
 using namespace fcr;
 using namespace fcr::fixtures;
 
-namespace
-{
-
-/// The area-weighted mean radiosity (mean of channels) of the faces `select` picks.
-double MeanRadiosity(const SolvedScene& scene, const std::function<bool(Index)>& select)
-{
-  double sum = 0.0, area = 0.0;
-  for (Index f = 0; f < scene.Mesh.FaceCount(); ++f)
-  {
-    if (select(f))
-    {
-      sum += scene.Mesh.Area(f) * scene.Solver->Radiosity[f].mean();
-      area += scene.Mesh.Area(f);
-    }
-  }
-  return area > 0.0 ? sum / area : 0.0;
-}
-
-/// A closed room [0,1]^3 seen from inside, n x n squares per side, shifted by `offset`.
-TriangleMesh RoomAt(int n, const Vector3& offset)
-{
-  TriangleMesh room = Cube(n);
-  Flip(room);
-  TriangleMesh placed;
-  Append(placed, room, offset);
-  return placed;
-}
-
-/// Emission on the ceiling faces of the room at `offset` within 0.2 of its centre line.
-void LightTheCeiling(SolvedScene& scene, const Vector3& offset, Index begin, Index end)
-{
-  for (Index f = begin; f < end; ++f)
-  {
-    const Vector3 c = scene.FaceCentroid(f) - offset;
-    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
-    {
-      scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
-    }
-  }
-}
-} // namespace
-
 TEST(SolverStability, NoLightLeaksThroughAThinWall)
 {
   // Two rooms side by side, their walls back to back 1% of a room apart: volume and face
