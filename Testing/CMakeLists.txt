@@ -12,6 +12,7 @@ add_executable(fcrCoreTests
   Core/TestFaceClusterBuilder.cxx
   Core/TestFaceClusterTree.cxx
   Core/TestFaceClusterTreeDecoding.cxx
+  Core/TestFormFactorClosure.cxx
   Core/TestMuseumScene.cxx
   Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx

@@ -11,6 +11,7 @@ add_library(fcrCore STATIC
   FaceClusterBuilder.cxx
   FaceClusterTree.cxx
   FaceClusterTreeDecoding.cxx
+  FormFactorClosure.cxx
   FurnaceSphereScene.cxx
   LinkEstimator.cxx
   MonteCarloReference.cxx

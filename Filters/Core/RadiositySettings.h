@@ -41,6 +41,9 @@ struct RadiositySettings
   unsigned ThreadCount = 0;
   /// Seeds the sample patterns; the same seed gives the same result bit for bit.
   std::uint64_t Seed = 1999;
+  /// Scale each leaf's irradiance so that its form factors sum to 1 where it is enclosed and
+  /// never exceed 1 elsewhere (FormFactorClosure.h); off only to measure what it corrects.
+  bool FormFactorClosure = true;
 
   /// Budgets, 0 for none. With any of them, refinement runs in passes of falling Epsilon (from
   /// 1e-2, a factor 4 per pass, down to Epsilon); when a budget would be exceeded the solver
@@ -89,6 +92,10 @@ struct RadiosityStatistics
   std::int64_t Links = 0;        ///< links in the final solution
   std::int64_t SelfLinks = 0;    ///< self links still open at the end (transfer within a cluster)
   std::int64_t RaysCast = 0;
+  /// Leaves the form factor closure scaled, and the smallest and largest scale it applied.
+  std::int64_t ClosedLeaves = 0;
+  double SmallestClosureScale = 1.0;
+  double LargestClosureScale = 1.0;
 
   std::int64_t HierarchyNodesTouched = 0; ///< face cluster tree nodes that became elements
   std::int64_t HierarchyNodesPresent = 0; ///< nodes of the face cluster tree

@@ -1,5 +1,6 @@
 #include "RadiositySolver.h"
 
+#include "FormFactorClosure.h"
 #include "ParallelFor.h"
 
 #include <algorithm>
@@ -269,7 +270,7 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   return splits;
 }
 
-void RadiositySolver::Gather()
+void RadiositySolver::Gather(bool unitRadiosity)
 {
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
@@ -291,7 +292,8 @@ void RadiositySolver::Gather()
             if (s.Area > 0.0)
             {
               gathered.Used |= 1u;
-              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * s.ScalarPower.transpose()).cast<float>();
+              const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : s.ScalarPower;
+              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
             }
             continue;
           }
@@ -300,7 +302,8 @@ void RadiositySolver::Gather()
           {
             continue; // the source lies behind this flat receiver
           }
-          const Vector3 toward = (-(s.Power.transpose() * m)).cwiseMax(0.0);
+          const Vector3 toward = unitRadiosity ? Vector3(Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m))))
+                                               : Vector3((-(s.Power.transpose() * m)).cwiseMax(0.0));
           gathered.Add(m, link.Visibility * toward);
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
@@ -311,9 +314,9 @@ void RadiositySolver::Gather()
           const double selfFormFactor = r.SelfErrorFactor / r.Area;
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
           // The radiosity the power vector carries (P = S B), as the links from it do.
-          const Vector3 radiosity = meanNormalLength > 0.0
-            ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
-            : Vector3(r.ScalarPower / r.Area);
+          const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones())
+            : meanNormalLength > 0.0              ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
+                                                  : Vector3(r.ScalarPower / r.Area);
           if (scalar)
           {
             gathered.Used |= 1u;
@@ -330,6 +333,67 @@ void RadiositySolver::Gather()
     this->Settings.ThreadCount, 256);
 }
 
+void RadiositySolver::CloseFormFactors()
+{
+  TransportElements& elements = *this->Hierarchy;
+  this->Gather(true);
+  // Each leaf's form factor sum: what it would receive, by its mean normal as push-pull takes
+  // it, if every source had radiosity 1.
+  struct Sum
+  {
+    Index Leaf;
+    double FormFactors;
+  };
+  std::vector<Sum> sums;
+  const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  std::function<void(Index, const DirectionalIrradiance&)> visit = [&](Index e, const DirectionalIrradiance& above) {
+    DirectionalIrradiance total = above;
+    total += elements[e].Irradiance;
+    const TransportElement& element = elements[e];
+    if (!element.IsLeaf())
+    {
+      for (int i = 0; i < element.ChildCount; ++i)
+      {
+        visit(element.FirstChild + i, total);
+      }
+      return;
+    }
+    const double length = element.NormalSum.norm();
+    const double sum = scalar ? total.Vectors[0](0, 0)
+      : length > 0.0          ? total.Received(element.NormalSum / length)[0]
+                              : 0.0;
+    sums.push_back({ e, sum });
+  };
+  visit(TransportElements::Root, DirectionalIrradiance());
+  // Probe the leaves not probed yet (rays are the cost; each leaf is probed once).
+  std::vector<std::int64_t> rays(sums.size(), 0);
+  ParallelFor(
+    static_cast<std::int64_t>(sums.size()),
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        TransportElement& leaf = elements[sums[i].Leaf];
+        if (leaf.Enclosed < 0)
+        {
+          leaf.Enclosed = IsEnclosed(elements, sums[i].Leaf, this->Rays, this->Settings.Seed, rays[i]) ? 1 : 0;
+        }
+      }
+    },
+    this->Settings.ThreadCount, 64);
+  this->Stats.ClosedLeaves = 0;
+  this->Stats.SmallestClosureScale = this->Stats.LargestClosureScale = 1.0;
+  for (std::size_t i = 0; i < sums.size(); ++i)
+  {
+    this->Stats.RaysCast += rays[i];
+    TransportElement& leaf = elements[sums[i].Leaf];
+    const double scale = ClosureScale(sums[i].FormFactors, leaf.Enclosed > 0);
+    leaf.ClosureScale = static_cast<float>(scale);
+    this->Stats.ClosedLeaves += scale != 1.0;
+    this->Stats.SmallestClosureScale = std::min(this->Stats.SmallestClosureScale, scale);
+    this->Stats.LargestClosureScale = std::max(this->Stats.LargestClosureScale, scale);
+  }
+}
+
 void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
 {
   TransportElements& elements = *this->Hierarchy;
@@ -341,21 +405,21 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
     Vector3 h = Vector3::Zero();
     if (this->Settings.Mode == TransferMode::Scalar)
     {
-      h = total.Vectors[0].row(0).transpose().cast<double>();
+      h = element.ClosureScale * total.Vectors[0].row(0).transpose().cast<double>();
     }
     else if (element.Area > 0.0)
     {
       const double length = element.NormalSum.norm();
       if (length > 0.0)
       {
-        h = total.Received(element.NormalSum / length);
+        h = element.ClosureScale * total.Received(element.NormalSum / length);
       }
       // The power vector follows the paper, P = S (rho max(S_hat . E, 0) + e). The scalar power
       // judges the links from this element, so it must not vanish for a curved or closed leaf
       // whose S is short although half of it is lit: the mean of max(n . E_hat, 0) over its
       // faces is taken between the flat value (|S| = A) and a closed convex body's 1/4 (S = 0).
       const double flatness = std::min(1.0, length / element.Area);
-      const Vector3 lit = flatness * h + (1.0 - flatness) * 0.25 * total.Magnitude();
+      const Vector3 lit = flatness * h + (1.0 - flatness) * 0.25 * element.ClosureScale * total.Magnitude();
       const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
@@ -459,7 +523,7 @@ void RadiositySolver::PostProcess()
             h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
             continue;
           }
-          h[f] = irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]);
+          h[f] = elements[leaves[i].Element].ClosureScale * irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
       }
@@ -479,7 +543,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
+    const Vector3 h = leaf.ClosureScale * irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;
@@ -572,6 +636,10 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Threshold = epsilon * this->Stats.EmittedPower;
     start = Clock::now();
     const std::int64_t splits = this->Refine(refineProgress);
+    if (settings.FormFactorClosure && (splits > 0 || this->Stats.RefinementPasses == 0) && !this->Stats.Aborted)
+    {
+      this->CloseFormFactors(); // the links changed: so did the leaves' form factor sums
+    }
     if (this->Stats.BudgetReached == Budget::None)
     {
       this->Stats.EpsilonReached = epsilon;

@@ -79,7 +79,11 @@ private:
   /// Whether opening element e (if it is not open yet) and adding `links` more links stays
   /// within the budgets; records the first budget that says no.
   bool WithinBudget(Index e, std::int64_t links);
-  void Gather();
+  /// With unitRadiosity, every source counts as radiosity 1: the irradiance is then the
+  /// receivers' form factors, which CloseFormFactors sums up.
+  void Gather(bool unitRadiosity = false);
+  /// Sets every leaf's ClosureScale from its form factor sum (FormFactorClosure.h).
+  void CloseFormFactors();
   void PushPull(Index e, const DirectionalIrradiance& above);
   void PostProcess();
 

@@ -81,6 +81,10 @@ struct TransportElement
   Eigen::Matrix3d Power = Eigen::Matrix3d::Zero();
   /// Scalar power sum A B per channel, for the error estimates.
   Vector3 ScalarPower = Vector3::Zero();
+  /// Leaves: the factor on the irradiance they receive that closes their form factors
+  /// (FormFactorClosure.h); Enclosed: -1 until probed, then whether probe rays all met the scene.
+  float ClosureScale = 1.0f;
+  std::int8_t Enclosed = -1;
 
   std::vector<TransportLink> Links;
 

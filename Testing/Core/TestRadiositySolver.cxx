@@ -245,9 +245,9 @@ TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObjectImprovesWithEpsilon)
   Measured("torus room: energy residual at Epsilon 1e-4", coarse, *scene.Solver);
   const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
   Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
-  // Measured: 3.9% at 1e-4 and 3.0% at 3e-5 (6.2% and 3.7% before the clustering's costs were
-  // rounded).
-  EXPECT_LT(coarse, 0.06);
+  // Measured: 2.1% at 1e-4 and 1.7% at 3e-5 with the form factor closure (3.9% and 3.0%
+  // without; 6.2% and 3.7% before the clustering's costs were rounded).
+  EXPECT_LT(coarse, 0.025);
   EXPECT_LT(fine, 0.9 * coarse);
 }
 

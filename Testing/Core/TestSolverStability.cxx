@@ -114,21 +114,23 @@ TEST(SolverStability, ContactAndCornersStayBoundedAndConverge)
     EXPECT_LE(mostIrradiance, 1.001 * brightest);
     EXPECT_TRUE(solver.Statistics().Converged);
   }
-  // Converging: the last step of Epsilon changes the floor beside the box by under 3% (the
-  // first step moved it by up to 7% in the runs measured), and the energy residual falls with
-  // every step.
+  // Converging: the last step of Epsilon changes the floor beside the box by under 3% (1.2% in
+  // the runs measured; the Monte Carlo reference at 256 paths per face says 0.259 there), and
+  // the energy residual stays small at every step: 0.09%, 1.1%, 0.5% measured with the form
+  // factor closure (4.0%, 2.2%, 1.4% before it; it no longer falls in order).
   EXPECT_LT(std::abs(levels[2] / levels[1] - 1.0), 0.03);
-  EXPECT_LT(residuals[1], residuals[0]);
-  EXPECT_LT(residuals[2], residuals[1]);
+  for (const double residual : residuals)
+  {
+    EXPECT_LT(residual, 0.015);
+  }
 }
 
 TEST(SolverStability, HighReflectanceFurnaceConverges)
 {
   // rho = 0.95 in a closed room: B = e / (1 - rho) = 20 e; light bounces ~20 times on average,
-  // and any error of the transport is multiplied by as much. Measured (Documentation/stability.md):
-  // at the default Epsilon 1e-4 the room comes out 9% bright (worst face 15%, energy residual
-  // 9.7%), at 1e-5 4.5% (worst 7.3%): the issue's 1% is NOT met; this test guards convergence
-  // in a bounded number of sweeps and the size of the error as measured.
+  // and any error of the transport is multiplied by as much. Without the form factor closure
+  // (FormFactorClosure.h) the room came out 9.2% bright at the default Epsilon (worst face 15%,
+  // energy residual 9.7%); with it, 0.02% (worst face 0.02%), in 170 sweeps. The issue asks 1%.
   SolvedScene scene(RoomAt(6, Vector3::Zero()), Vector3::Constant(0.95), Vector3::Constant(1.0));
   const RadiositySolver& solver = scene.Solve(WithEpsilon(1e-4));
   const RadiosityStatistics& s = solver.Statistics();
@@ -143,8 +145,9 @@ TEST(SolverStability, HighReflectanceFurnaceConverges)
     mean, worst, s.EnergyResidual, s.Iterations, s.Converged ? 1 : 0);
   EXPECT_TRUE(s.Converged);
   EXPECT_LT(s.Iterations, 200);
-  EXPECT_LT(std::abs(mean - 1.0), 0.12);
-  EXPECT_LT(worst, 0.2);
+  EXPECT_LT(std::abs(mean - 1.0), 0.01);
+  EXPECT_LT(worst, 0.01);
+  EXPECT_LT(s.EnergyResidual, 0.01);
 }
 
 TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
@@ -220,11 +223,9 @@ TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
 TEST(SolverStability, MeshIndependence)
 {
   // The same room and box tessellated at three resolutions (81x apart). The issue asks that the
-  // mean radiosity of every wall and box side agree within 2%: the walls come within 3.3% (480
-  // faces) and 2.1% (4,320 faces) of the finest (the coarse ones all brighter), the
-  // box's four sides do NOT. They are symmetric, so equal in the exact answer, yet differ from
-  // each other by up to +-5% at the default Epsilon and still 6% at 1e-5 (Documentation/
-  // stability.md). This guards the size of that error as measured (up to 9.2%).
+  // mean radiosity of every wall and box side agree within 2%: NOT met. The worst wall or box
+  // side differs from the finest by 4.5% (480 faces) and 3.9% (4,320 faces) with the form
+  // factor closure, 9.2% before it (Documentation/stability.md). This guards that size.
   std::vector<std::vector<double>> regions;
   std::vector<Index> faces;
   for (const int n : { 6, 18, 54 })
@@ -270,6 +271,6 @@ TEST(SolverStability, MeshIndependence)
     }
     std::printf("[ measured ] %lld faces against %lld: worst wall or box side differs by %.4f\n", (long long)faces[k],
       (long long)faces[finest], worst);
-    EXPECT_LT(worst, 0.12) << faces[k] << " faces";
+    EXPECT_LT(worst, 0.06) << faces[k] << " faces";
   }
 }

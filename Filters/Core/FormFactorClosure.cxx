@@ -1,0 +1,80 @@
+#include "FormFactorClosure.h"
+
+#include "SceneRandom.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fcr
+{
+
+namespace
+{
+
+constexpr double Pi = 3.14159265358979323846;
+
+/// A sum above 1 is never physical and is always scaled down (to a bound only against nonsense).
+/// A sum well below 1 in an enclosed leaf is mostly near-field light its links miss (a floor
+/// face where a box stands on it), not the sampling error this corrects: scaling all its light
+/// up to make up for it brightened the floor beside a box 16% above the Monte Carlo reference,
+/// so it is raised by at most 25% (measured: within 3% of the reference there, and the rho 0.95
+/// room within 0.02%; 10% was not enough for that room, 1.2% too dark).
+constexpr double SmallestScale = 0.25, LargestScale = 1.25;
+
+double Fraction(double x)
+{
+  return x - std::floor(x);
+}
+
+/// A unit vector perpendicular to n.
+Vector3 Perpendicular(const Vector3& n)
+{
+  const Vector3 axis = std::abs(n.x()) < 0.6 ? Vector3::UnitX() : Vector3::UnitY();
+  return n.cross(axis).normalized();
+}
+
+} // namespace
+
+double ClosureScale(double formFactorSum, bool enclosed)
+{
+  if (!(formFactorSum > 0.0) || (!enclosed && formFactorSum <= 1.0))
+  {
+    return 1.0;
+  }
+  return std::clamp(1.0 / formFactorSum, SmallestScale, LargestScale);
+}
+
+bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& caster, std::uint64_t seed,
+  std::int64_t& rays)
+{
+  const int samples = elements.SamplesPerElement;
+  const Eigen::Vector3f* points = elements.SamplePoints(e);
+  const Eigen::Vector3f* normals = elements.SampleNormals(e);
+  // Rays start a hair in front of the surface, so they cannot meet the face they start on.
+  const double offset = 1e-7 * std::max(elements[TransportElements::Root].Radius, 1e-300);
+  // R2 lattice over the unit square, shifted per element, mapped to cosine-weighted directions.
+  constexpr double alpha1 = 0.7548776662466927, alpha2 = 0.5698402909980532;
+  SceneRandom random(seed ^ (static_cast<std::uint64_t>(e) * 0x9E3779B97F4A7C15ull));
+  const double shift1 = random.Uniform(), shift2 = random.Uniform();
+  for (int k = 0; k < ClosureProbeRays; ++k)
+  {
+    const Vector3 n = normals[k % samples].cast<double>();
+    if (!(n.squaredNorm() > 0.0))
+    {
+      continue;
+    }
+    const double u = Fraction(0.5 + k * alpha1 + shift1), v = Fraction(0.5 + k * alpha2 + shift2);
+    const double radius = std::sqrt(u), angle = 2.0 * Pi * v;
+    const Vector3 t = Perpendicular(n), b = n.cross(t);
+    const Vector3 direction =
+      radius * std::cos(angle) * t + radius * std::sin(angle) * b + std::sqrt(std::max(0.0, 1.0 - u)) * n;
+    ++rays;
+    if (!caster.ClosestHit(points[k % samples].cast<double>() + offset * n, direction).Hit())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace fcr
