@@ -12,14 +12,7 @@ namespace
 {
 
 constexpr double Pi = 3.14159265358979323846;
-
-/// A sum above 1 is never physical and is always scaled down (to a bound only against nonsense).
-/// A sum well below 1 in an enclosed leaf is mostly near-field light its links miss (a floor
-/// face where a box stands on it), not the sampling error this corrects: scaling all its light
-/// up to make up for it brightened the floor beside a box 16% above the Monte Carlo reference,
-/// so it is raised by at most 25% (measured: within 3% of the reference there, and the rho 0.95
-/// room within 0.02%; 10% was not enough for that room, 1.2% too dark).
-constexpr double SmallestScale = 0.25, LargestScale = 1.25;
+constexpr double LargestRaise = 0.25;
 
 double Fraction(double x)
 {
@@ -35,13 +28,17 @@ Vector3 Perpendicular(const Vector3& n)
 
 } // namespace
 
-double ClosureScale(double formFactorSum, bool enclosed)
+double ClosureShare(double formFactorSum, double uncertainty, bool enclosed)
 {
-  if (!(formFactorSum > 0.0) || (!enclosed && formFactorSum <= 1.0))
+  if (!(uncertainty > 0.0) || !(formFactorSum >= 0.0))
   {
-    return 1.0;
+    return 0.0;
   }
-  return std::clamp(1.0 / formFactorSum, SmallestScale, LargestScale);
+  const double target = enclosed ? 1.0 : std::min(formFactorSum, 1.0);
+  // Raised by at most a quarter of what it has: a sum far below 1 is light the links miss (a
+  // face hidden under a block, a floor beside a box standing on it), not sampling error.
+  const double change = std::min(target - formFactorSum, LargestRaise * formFactorSum);
+  return std::clamp(change / uncertainty, -1.0, 1.0);
 }
 
 bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& caster, std::uint64_t seed,

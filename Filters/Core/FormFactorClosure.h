@@ -9,9 +9,14 @@
 /// cube room at Epsilon 1e-4 the faces' sums ranged from 0.86 to 1.13). With high reflectance the
 /// light goes round many times and the largest sums win: the room's brightness follows the
 /// dominant eigenvalue of the estimated transport, not its mean, and at rho 0.95 a sum 0.5% too
-/// high makes the room 9% too bright. So every leaf gets a scale for the irradiance it receives:
-/// where probe rays from it all meet the scene (it is enclosed), the one that makes its form
-/// factors sum to 1; elsewhere one that only keeps the sum from exceeding 1.
+/// high makes the room 9% too bright. So every leaf's form factor sum is corrected: where probe
+/// rays from it all meet the scene (it is enclosed) to 1; elsewhere only down to 1, if above.
+/// The correction is shared among the leaf's links (its own and its ancestors') in proportion
+/// to their error bounds, the least-squares adjustment when the bounds are the uncertainties:
+/// links from bright sources are refined until their bounds are small, so it is mostly the
+/// dim neighbours' coarse links that move. Scaling all of a leaf's light instead (tried first)
+/// put the error of those neighbours onto the lamp: in a room lit directly only, 2.6% more
+/// light was absorbed than emitted (0.7% without closure).
 
 #include "RayCaster.h"
 #include "TransportElements.h"
@@ -24,11 +29,13 @@ namespace fcr
 /// Probe rays per leaf, cosine-distributed over the hemispheres of its sample points.
 constexpr int ClosureProbeRays = 32;
 
-/// The scale of a leaf whose form factors sum to `formFactorSum`; `enclosed`: every probe ray
-/// from it met the scene. 1 / sum, within [1/4, 5/4]: a sum above 1 is always scaled down, one
-/// below 1 (an enclosed leaf only) is raised by at most 25%, so that light its links miss near
-/// a contact is not made up for by brightening all the rest.
-double ClosureScale(double formFactorSum, bool enclosed);
+/// The share in [-1, 1] of each link's error bound to add to its form factor, for a leaf whose
+/// links' form factors sum to `formFactorSum` with error bounds summing to `uncertainty`;
+/// `enclosed`: every probe ray from it met the scene. The sum is moved to 1 where the leaf is
+/// enclosed, and down to 1 where it is above (never physical); elsewhere it is left. It is
+/// raised by at most a quarter of itself (a sum far below 1 is light its links miss, such as a
+/// face hidden under a block, not sampling error), and no link moves by more than its bound.
+double ClosureShare(double formFactorSum, double uncertainty, bool enclosed);
 
 /// Whether every one of ClosureProbeRays cosine-distributed rays from the element's sample
 /// points meets a face of the scene; `rays` counts the rays cast.

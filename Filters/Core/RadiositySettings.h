@@ -92,10 +92,11 @@ struct RadiosityStatistics
   std::int64_t Links = 0;        ///< links in the final solution
   std::int64_t SelfLinks = 0;    ///< self links still open at the end (transfer within a cluster)
   std::int64_t RaysCast = 0;
-  /// Leaves the form factor closure scaled, and the smallest and largest scale it applied.
+  /// Leaves the form factor closure corrected, and the smallest and largest form factor sum
+  /// of a leaf before it (1 everywhere for a perfect estimate in a closed scene).
   std::int64_t ClosedLeaves = 0;
-  double SmallestClosureScale = 1.0;
-  double LargestClosureScale = 1.0;
+  double SmallestFormFactorSum = 1.0;
+  double LargestFormFactorSum = 1.0;
 
   std::int64_t HierarchyNodesTouched = 0; ///< face cluster tree nodes that became elements
   std::int64_t HierarchyNodesPresent = 0; ///< nodes of the face cluster tree

@@ -281,6 +281,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
       {
         TransportElement& r = elements[e];
         DirectionalIrradiance gathered;
+        Vector3 uncertain = Vector3::Zero(); // error bound (as a form factor) x source radiosity
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
         for (const TransportLink& link : r.Links)
@@ -294,6 +295,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
               gathered.Used |= 1u;
               const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : s.ScalarPower;
               gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
+              uncertain += (link.ErrorFactor / (r.Area * s.Area)) * power;
             }
             continue;
           }
@@ -305,6 +307,11 @@ void RadiositySolver::Gather(bool unitRadiosity)
           const Vector3 toward = unitRadiosity ? Vector3(Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m))))
                                                : Vector3((-(s.Power.transpose() * m)).cwiseMax(0.0));
           gathered.Add(m, link.Visibility * toward);
+          if (s.Area > 0.0 && r.Area > 0.0)
+          {
+            const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area);
+            uncertain += (link.ErrorFactor / r.Area) * radiosity;
+          }
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
         {
@@ -317,6 +324,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones())
             : meanNormalLength > 0.0              ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
                                                   : Vector3(r.ScalarPower / r.Area);
+          uncertain += selfFormFactor * radiosity; // the whole self transfer is an estimate
           if (scalar)
           {
             gathered.Used |= 1u;
@@ -328,6 +336,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           }
         }
         r.Irradiance = gathered;
+        r.UncertainIrradiance = uncertain;
       }
     },
     this->Settings.ThreadCount, 256);
@@ -337,24 +346,27 @@ void RadiositySolver::CloseFormFactors()
 {
   TransportElements& elements = *this->Hierarchy;
   this->Gather(true);
-  // Each leaf's form factor sum: what it would receive, by its mean normal as push-pull takes
-  // it, if every source had radiosity 1.
+  // Each leaf's form factor sum (what it would receive, by its mean normal as push-pull takes
+  // it, if every source had radiosity 1) and the sum of its links' error bounds.
   struct Sum
   {
     Index Leaf;
-    double FormFactors;
+    double FormFactors, Uncertainty;
   };
   std::vector<Sum> sums;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
-  std::function<void(Index, const DirectionalIrradiance&)> visit = [&](Index e, const DirectionalIrradiance& above) {
+  std::function<void(Index, const DirectionalIrradiance&, double)> visit = [&](Index e,
+                                                                               const DirectionalIrradiance& above,
+                                                                               double uncertaintyAbove) {
     DirectionalIrradiance total = above;
     total += elements[e].Irradiance;
     const TransportElement& element = elements[e];
+    const double uncertainty = uncertaintyAbove + element.UncertainIrradiance[0];
     if (!element.IsLeaf())
     {
       for (int i = 0; i < element.ChildCount; ++i)
       {
-        visit(element.FirstChild + i, total);
+        visit(element.FirstChild + i, total, uncertainty);
       }
       return;
     }
@@ -362,9 +374,9 @@ void RadiositySolver::CloseFormFactors()
     const double sum = scalar ? total.Vectors[0](0, 0)
       : length > 0.0          ? total.Received(element.NormalSum / length)[0]
                               : 0.0;
-    sums.push_back({ e, sum });
+    sums.push_back({ e, sum, uncertainty });
   };
-  visit(TransportElements::Root, DirectionalIrradiance());
+  visit(TransportElements::Root, DirectionalIrradiance(), 0.0);
   // Probe the leaves not probed yet (rays are the cost; each leaf is probed once).
   std::vector<std::int64_t> rays(sums.size(), 0);
   ParallelFor(
@@ -381,16 +393,32 @@ void RadiositySolver::CloseFormFactors()
     },
     this->Settings.ThreadCount, 64);
   this->Stats.ClosedLeaves = 0;
-  this->Stats.SmallestClosureScale = this->Stats.LargestClosureScale = 1.0;
+  this->Stats.SmallestFormFactorSum = this->Stats.LargestFormFactorSum = 1.0;
   for (std::size_t i = 0; i < sums.size(); ++i)
   {
     this->Stats.RaysCast += rays[i];
     TransportElement& leaf = elements[sums[i].Leaf];
-    const double scale = ClosureScale(sums[i].FormFactors, leaf.Enclosed > 0);
-    leaf.ClosureScale = static_cast<float>(scale);
-    this->Stats.ClosedLeaves += scale != 1.0;
-    this->Stats.SmallestClosureScale = std::min(this->Stats.SmallestClosureScale, scale);
-    this->Stats.LargestClosureScale = std::max(this->Stats.LargestClosureScale, scale);
+    const double share = ClosureShare(sums[i].FormFactors, sums[i].Uncertainty, leaf.Enclosed > 0);
+    leaf.ClosureShare = static_cast<float>(share);
+    this->Stats.ClosedLeaves += share != 0.0;
+    this->Stats.SmallestFormFactorSum = std::min(this->Stats.SmallestFormFactorSum, sums[i].FormFactors);
+    this->Stats.LargestFormFactorSum = std::max(this->Stats.LargestFormFactorSum, sums[i].FormFactors);
+  }
+}
+
+void RadiositySolver::ApplyClosure(Index e, const Vector3& uncertainAbove)
+{
+  TransportElements& elements = *this->Hierarchy;
+  TransportElement& element = elements[e];
+  const Vector3 uncertain = uncertainAbove + element.UncertainIrradiance;
+  if (element.IsLeaf())
+  {
+    element.ClosureIrradiance = element.ClosureShare * uncertain;
+    return;
+  }
+  for (int i = 0; i < element.ChildCount; ++i)
+  {
+    this->ApplyClosure(element.FirstChild + i, uncertain);
   }
 }
 
@@ -405,21 +433,22 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
     Vector3 h = Vector3::Zero();
     if (this->Settings.Mode == TransferMode::Scalar)
     {
-      h = element.ClosureScale * total.Vectors[0].row(0).transpose().cast<double>();
+      h = (total.Vectors[0].row(0).transpose().cast<double>() + element.ClosureIrradiance).cwiseMax(0.0);
     }
     else if (element.Area > 0.0)
     {
       const double length = element.NormalSum.norm();
       if (length > 0.0)
       {
-        h = element.ClosureScale * total.Received(element.NormalSum / length);
+        h = (total.Received(element.NormalSum / length) + element.ClosureIrradiance).cwiseMax(0.0);
       }
       // The power vector follows the paper, P = S (rho max(S_hat . E, 0) + e). The scalar power
       // judges the links from this element, so it must not vanish for a curved or closed leaf
       // whose S is short although half of it is lit: the mean of max(n . E_hat, 0) over its
       // faces is taken between the flat value (|S| = A) and a closed convex body's 1/4 (S = 0).
       const double flatness = std::min(1.0, length / element.Area);
-      const Vector3 lit = flatness * h + (1.0 - flatness) * 0.25 * element.ClosureScale * total.Magnitude();
+      const Vector3 lit =
+        flatness * h + (1.0 - flatness) * (0.25 * total.Magnitude() + element.ClosureIrradiance).cwiseMax(0.0);
       const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
@@ -523,7 +552,9 @@ void RadiositySolver::PostProcess()
             h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
             continue;
           }
-          h[f] = elements[leaves[i].Element].ClosureScale * irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]);
+          h[f] = (irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]) +
+            elements[leaves[i].Element].ClosureIrradiance)
+                   .cwiseMax(0.0);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
       }
@@ -543,7 +574,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = leaf.ClosureScale * irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
+    const Vector3 h = (irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]) + leaf.ClosureIrradiance).cwiseMax(0.0);
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;
@@ -652,6 +683,10 @@ bool RadiositySolver::Solve(const Progress& progress)
     }
     start = Clock::now();
     this->Gather();
+    if (settings.FormFactorClosure)
+    {
+      this->ApplyClosure(TransportElements::Root, Vector3::Zero());
+    }
     this->Stats.GatherSeconds += SecondsSince(start);
     start = Clock::now();
     this->PushPull(TransportElements::Root, DirectionalIrradiance());

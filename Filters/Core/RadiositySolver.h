@@ -82,8 +82,10 @@ private:
   /// With unitRadiosity, every source counts as radiosity 1: the irradiance is then the
   /// receivers' form factors, which CloseFormFactors sums up.
   void Gather(bool unitRadiosity = false);
-  /// Sets every leaf's ClosureScale from its form factor sum (FormFactorClosure.h).
+  /// Sets every leaf's ClosureShare from its form factor sum (FormFactorClosure.h).
   void CloseFormFactors();
+  /// After a gather: every leaf's ClosureIrradiance, from the uncertain irradiance of its links.
+  void ApplyClosure(Index e, const Vector3& uncertainAbove);
   void PushPull(Index e, const DirectionalIrradiance& above);
   void PostProcess();
 

@@ -81,9 +81,14 @@ struct TransportElement
   Eigen::Matrix3d Power = Eigen::Matrix3d::Zero();
   /// Scalar power sum A B per channel, for the error estimates.
   Vector3 ScalarPower = Vector3::Zero();
-  /// Leaves: the factor on the irradiance they receive that closes their form factors
-  /// (FormFactorClosure.h); Enclosed: -1 until probed, then whether probe rays all met the scene.
-  float ClosureScale = 1.0f;
+  /// Form factor closure (FormFactorClosure.h). Uncertain: over this element's own links, each
+  /// link's error bound (as a form factor) times its source's radiosity. Leaves: ClosureShare,
+  /// the share of those bounds (of the leaf's and its ancestors' links) that closes its form
+  /// factors; ClosureIrradiance, what that adds; Enclosed, -1 until probed, then whether
+  /// probe rays all met the scene.
+  Vector3 UncertainIrradiance = Vector3::Zero();
+  Vector3 ClosureIrradiance = Vector3::Zero();
+  float ClosureShare = 0.0f;
   std::int8_t Enclosed = -1;
 
   std::vector<TransportLink> Links;

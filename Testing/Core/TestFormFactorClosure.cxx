@@ -39,24 +39,25 @@ std::array<double, 2> RoomFormFactorSums(bool closure)
     area += scene.Mesh.Area(f);
     worst = std::max(worst, std::abs(h - 1.0));
   }
-  std::printf("[ measured ] closed room, closure %s: form factor sums mean %.4f, worst face %.4f off (%lld closed "
-              "leaves, scales %.3f to %.3f)\n",
+  std::printf("[ measured ] closed room, closure %s: form factor sums mean %.4f, worst face %.4f off (%lld leaves "
+              "corrected, their sums before %.3f to %.3f)\n",
     closure ? "on" : "off", mean / area, worst, (long long)solver.Statistics().ClosedLeaves,
-    solver.Statistics().SmallestClosureScale, solver.Statistics().LargestClosureScale);
+    solver.Statistics().SmallestFormFactorSum, solver.Statistics().LargestFormFactorSum);
   return { mean / area, worst };
 }
 
 } // namespace
 
-TEST(FormFactorClosure, ScaleClosesEnclosedLeavesAndCapsTheOthers)
+TEST(FormFactorClosure, ShareClosesEnclosedLeavesAndCapsTheOthers)
 {
-  EXPECT_DOUBLE_EQ(ClosureScale(0.9, true), 1.0 / 0.9);
-  EXPECT_DOUBLE_EQ(ClosureScale(1.1, true), 1.0 / 1.1);
-  EXPECT_DOUBLE_EQ(ClosureScale(1.1, false), 1.0 / 1.1); // a sum above 1 is never physical
-  EXPECT_EQ(ClosureScale(0.9, false), 1.0);              // part of the sky may be open
-  EXPECT_EQ(ClosureScale(0.5, true), 1.25);              // at most 25% more
-  EXPECT_EQ(ClosureScale(10.0, false), 0.25);
-  EXPECT_EQ(ClosureScale(0.0, true), 1.0); // nothing arrives: nothing to scale
+  // The share of the links' error bounds (summing to the second argument) that brings the sum to 1.
+  EXPECT_DOUBLE_EQ(ClosureShare(0.9, 0.5, true), 0.2);
+  EXPECT_NEAR(ClosureShare(1.1, 0.5, true), -0.2, 1e-12);
+  EXPECT_NEAR(ClosureShare(1.1, 0.5, false), -0.2, 1e-12); // a sum above 1 is never physical
+  EXPECT_EQ(ClosureShare(0.9, 0.5, false), 0.0);         // part of the sky may be open
+  EXPECT_DOUBLE_EQ(ClosureShare(0.4, 1.0, true), 0.1);   // raised by at most a quarter of 0.4
+  EXPECT_EQ(ClosureShare(1.5, 0.1, true), -1.0);         // no link moves by more than its bound
+  EXPECT_EQ(ClosureShare(0.9, 0.0, true), 0.0);          // nothing uncertain: nothing to move
 }
 
 TEST(FormFactorClosure, ProbesFindWhetherTheSceneEnclosesAnElement)
