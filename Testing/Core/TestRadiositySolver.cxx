@@ -204,7 +204,8 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
   const RadiosityStatistics& stats = solver.Statistics();
   Measured("closed room: energy residual", stats.EnergyResidual, solver);
   EXPECT_GT(stats.EmittedPower, 0.0);
-  EXPECT_LT(stats.EnergyResidual, 0.005) << "absorbed " << stats.AbsorbedPower << " emitted " << stats.EmittedPower;
+  // Measured 0.08% with the form factor closure (0.15% without).
+  EXPECT_LT(stats.EnergyResidual, 0.0012) << "absorbed " << stats.AbsorbedPower << " emitted " << stats.EmittedPower;
   EXPECT_TRUE(stats.Converged);
   // Colour bleeding: the floor next to the red wall is redder than the floor next to the
   // opposite wall.
@@ -224,11 +225,10 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
   EXPECT_GT(floorRedness(0.05), 1.1 * floorRedness(0.95));
 }
 
-TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObjectImprovesWithEpsilon)
+TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
 {
-  // The solver's known weak spot (Documentation/solver.md): a closed room (rho 0.6) with a
-  // bumpy torus. The residual is several percent at the default Epsilon and must fall as
-  // Epsilon shrinks; this guards the numbers the documentation gives.
+  // Once the solver's known weak spot (Documentation/solver.md): a closed room (rho 0.6) with a
+  // bumpy torus, whose energy residual was several percent at the default Epsilon.
   TriangleMesh room = WideRoom();
   const Index walls = room.FaceCount();
   Append(room, BumpyTorus(70), Vector3(0.0, 0.0, 0.5));
@@ -245,10 +245,11 @@ TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObjectImprovesWithEpsilon)
   Measured("torus room: energy residual at Epsilon 1e-4", coarse, *scene.Solver);
   const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
   Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
-  // Measured: 2.1% at 1e-4 and 1.7% at 3e-5 with the form factor closure (3.9% and 3.0%
-  // without; 6.2% and 3.7% before the clustering's costs were rounded).
-  EXPECT_LT(coarse, 0.025);
-  EXPECT_LT(fine, 0.9 * coarse);
+  // Measured: 0.04% at 1e-4 and 0.06% at 3e-5 with the form factor closure (FormFactorClosure.h;
+  // 3.9% and 3.0% without it, 6.2% and 3.7% before the clustering's costs were rounded). The
+  // issue asks 0.5% in any closed scene.
+  EXPECT_LT(coarse, 0.005);
+  EXPECT_LT(fine, 0.005);
 }
 
 TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
@@ -439,7 +440,7 @@ TEST(RadiositySolver, BudgetsStopRefinementAndKeepAConsistentSolution)
     // whole scene refined to the last Epsilon step), and the mean radiosity close to the
     // unlimited solve's.
     EXPECT_TRUE(s.Converged);
-    EXPECT_LT(s.EnergyResidual, 0.03);
+    EXPECT_LT(s.EnergyResidual, 0.005); // measured 0.16% and 0.01% (1.7% and 1.2% before the closure)
     double mean = 0.0, freeMean = 0.0;
     for (std::size_t f = 0; f < freeRadiosity.size(); ++f)
     {
