@@ -6,7 +6,7 @@
 ///
 /// Each link's form factor is an estimate from a few sample pairs, accepted while its error is
 /// below Epsilon; over a receiver's links those errors add up to several percent (in a closed
-/// cube room at Epsilon 1e-4 the faces' sums ranged from 0.86 to 1.13). With high reflectance the
+/// cube room at Epsilon 1e-4 the faces' sums ranged from 0.86 to 1.14). With high reflectance the
 /// light goes round many times and the largest sums win: the room's brightness follows the
 /// dominant eigenvalue of the estimated transport, not its mean, and at rho 0.95 a sum 0.5% too
 /// high makes the room 9% too bright. So every leaf's form factor sum is corrected: where probe
