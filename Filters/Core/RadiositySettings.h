@@ -48,6 +48,9 @@ struct RadiositySettings
   unsigned ThreadCount = 0;
   /// Seeds the sample patterns; the same seed gives the same result bit for bit.
   std::uint64_t Seed = 1999;
+  /// Scale each leaf's irradiance so that its form factors sum to 1 where it is enclosed and
+  /// never exceed 1 elsewhere (FormFactorClosure.h); off only to measure what it corrects.
+  bool FormFactorClosure = true;
 
   /// Budgets, 0 for none. With any of them, refinement runs in passes of falling Epsilon (from
   /// 1e-2, a factor 4 per pass, down to Epsilon); when a budget would be exceeded the solver
@@ -99,6 +102,11 @@ struct RadiosityStatistics
   /// Faces visited to learn the power of leaf volume clusters, over all push-pulls (volume
   /// clustering only; 0 for face clusters, whose power vectors make this unnecessary).
   std::int64_t FacePushes = 0;
+  /// Leaves the form factor closure corrected, and the smallest and largest form factor sum
+  /// of a leaf before it (1 everywhere for a perfect estimate in a closed scene).
+  std::int64_t ClosedLeaves = 0;
+  double SmallestFormFactorSum = 1.0;
+  double LargestFormFactorSum = 1.0;
 
   std::int64_t HierarchyNodesTouched = 0; ///< face cluster tree nodes that became elements
   std::int64_t HierarchyNodesPresent = 0; ///< nodes of the face cluster tree

@@ -1,5 +1,6 @@
 #include "RadiositySolver.h"
 
+#include "FormFactorClosure.h"
 #include "ParallelFor.h"
 
 #include <algorithm>
@@ -286,7 +287,7 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   return splits;
 }
 
-void RadiositySolver::Gather()
+void RadiositySolver::Gather(bool unitRadiosity)
 {
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
@@ -298,6 +299,7 @@ void RadiositySolver::Gather()
       {
         TransportElement& r = elements[e];
         DirectionalIrradiance gathered;
+        Vector3 uncertain = Vector3::Zero(); // error bound (as a form factor) x source radiosity
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
         for (const TransportLink& link : r.Links)
@@ -309,7 +311,9 @@ void RadiositySolver::Gather()
             if (s.Area > 0.0)
             {
               gathered.Used |= 1u;
-              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * s.ScalarPower.transpose()).cast<float>();
+              const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : s.ScalarPower;
+              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
+              uncertain += (link.ErrorFactor / (r.Area * s.Area)) * power;
             }
             continue;
           }
@@ -318,18 +322,28 @@ void RadiositySolver::Gather()
           {
             continue; // the source lies behind this flat receiver
           }
+          Vector3 toward = Vector3::Zero();
           if (volumeClustering && s.Kind == ElementKind::VolumeCluster)
           {
+            // E = v m B (LinkEstimator), B with the emission the link's samples see.
             if (s.Area > 0.0)
             {
-              // E = v m B (LinkEstimator), B with the emission the link's samples see.
-              const Vector3 b = s.ScalarPower / s.Area + (link.EmissionWeight - 1.0) * s.Emission;
-              gathered.Add(m, link.Visibility * b.cwiseMax(0.0));
+              toward = unitRadiosity
+                ? Vector3(Vector3::Ones())
+                : Vector3((s.ScalarPower / s.Area + (link.EmissionWeight - 1.0) * s.Emission).cwiseMax(0.0));
             }
-            continue;
           }
-          const Vector3 toward = (-(s.Power.transpose() * m)).cwiseMax(0.0);
+          else
+          {
+            toward = unitRadiosity ? Vector3(Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m))))
+                                   : Vector3((-(s.Power.transpose() * m)).cwiseMax(0.0));
+          }
           gathered.Add(m, link.Visibility * toward);
+          if (s.Area > 0.0 && r.Area > 0.0)
+          {
+            const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area);
+            uncertain += (link.ErrorFactor / r.Area) * radiosity;
+          }
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
         {
@@ -339,9 +353,10 @@ void RadiositySolver::Gather()
           const double selfFormFactor = r.SelfErrorFactor / r.Area;
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
           // The radiosity the power vector carries (P = S B), as the links from it do.
-          const Vector3 radiosity = meanNormalLength > 0.0
-            ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
-            : Vector3(r.ScalarPower / r.Area);
+          const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones())
+            : meanNormalLength > 0.0              ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
+                                                  : Vector3(r.ScalarPower / r.Area);
+          uncertain += selfFormFactor * radiosity; // the whole self transfer is an estimate
           if (scalar)
           {
             gathered.Used |= 1u;
@@ -353,9 +368,90 @@ void RadiositySolver::Gather()
           }
         }
         r.Irradiance = gathered;
+        r.UncertainIrradiance = uncertain;
       }
     },
     this->Settings.ThreadCount, 256);
+}
+
+void RadiositySolver::CloseFormFactors()
+{
+  TransportElements& elements = *this->Hierarchy;
+  this->Gather(true);
+  // Each leaf's form factor sum (what it would receive, by its mean normal as push-pull takes
+  // it, if every source had radiosity 1) and the sum of its links' error bounds.
+  struct Sum
+  {
+    Index Leaf;
+    double FormFactors, Uncertainty;
+  };
+  std::vector<Sum> sums;
+  const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  std::function<void(Index, const DirectionalIrradiance&, double)> visit = [&](Index e,
+                                                                               const DirectionalIrradiance& above,
+                                                                               double uncertaintyAbove) {
+    DirectionalIrradiance total = above;
+    total += elements[e].Irradiance;
+    const TransportElement& element = elements[e];
+    const double uncertainty = uncertaintyAbove + element.UncertainIrradiance[0];
+    if (!element.IsLeaf())
+    {
+      for (int i = 0; i < element.ChildCount; ++i)
+      {
+        visit(element.FirstChild + i, total, uncertainty);
+      }
+      return;
+    }
+    const double length = element.NormalSum.norm();
+    const double sum = scalar ? total.Vectors[0](0, 0)
+      : length > 0.0          ? total.Received(element.NormalSum / length)[0]
+                              : 0.0;
+    sums.push_back({ e, sum, uncertainty });
+  };
+  visit(TransportElements::Root, DirectionalIrradiance(), 0.0);
+  // Probe the leaves not probed yet (rays are the cost; each leaf is probed once).
+  std::vector<std::int64_t> rays(sums.size(), 0);
+  ParallelFor(
+    static_cast<std::int64_t>(sums.size()),
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        TransportElement& leaf = elements[sums[i].Leaf];
+        if (leaf.Enclosed < 0)
+        {
+          leaf.Enclosed = IsEnclosed(elements, sums[i].Leaf, this->Rays, this->Settings.Seed, rays[i]) ? 1 : 0;
+        }
+      }
+    },
+    this->Settings.ThreadCount, 64);
+  this->Stats.ClosedLeaves = 0;
+  this->Stats.SmallestFormFactorSum = this->Stats.LargestFormFactorSum = 1.0;
+  for (std::size_t i = 0; i < sums.size(); ++i)
+  {
+    this->Stats.RaysCast += rays[i];
+    TransportElement& leaf = elements[sums[i].Leaf];
+    const double share = ClosureShare(sums[i].FormFactors, sums[i].Uncertainty, leaf.Enclosed > 0);
+    leaf.ClosureShare = static_cast<float>(share);
+    this->Stats.ClosedLeaves += share != 0.0;
+    this->Stats.SmallestFormFactorSum = std::min(this->Stats.SmallestFormFactorSum, sums[i].FormFactors);
+    this->Stats.LargestFormFactorSum = std::max(this->Stats.LargestFormFactorSum, sums[i].FormFactors);
+  }
+}
+
+void RadiositySolver::ApplyClosure(Index e, const Vector3& uncertainAbove)
+{
+  TransportElements& elements = *this->Hierarchy;
+  TransportElement& element = elements[e];
+  const Vector3 uncertain = uncertainAbove + element.UncertainIrradiance;
+  if (element.IsLeaf())
+  {
+    element.ClosureIrradiance = element.ClosureShare * uncertain;
+    return;
+  }
+  for (int i = 0; i < element.ChildCount; ++i)
+  {
+    this->ApplyClosure(element.FirstChild + i, uncertain);
+  }
 }
 
 void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
@@ -374,21 +470,22 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
     Vector3 h = Vector3::Zero();
     if (this->Settings.Mode == TransferMode::Scalar)
     {
-      h = total.Vectors[0].row(0).transpose().cast<double>();
+      h = (total.Vectors[0].row(0).transpose().cast<double>() + element.ClosureIrradiance).cwiseMax(0.0);
     }
     else if (element.Area > 0.0)
     {
       const double length = element.NormalSum.norm();
       if (length > 0.0)
       {
-        h = total.Received(element.NormalSum / length);
+        h = (total.Received(element.NormalSum / length) + element.ClosureIrradiance).cwiseMax(0.0);
       }
       // The power vector follows the paper, P = S (rho max(S_hat . E, 0) + e). The scalar power
       // judges the links from this element, so it must not vanish for a curved or closed leaf
       // whose S is short although half of it is lit: the mean of max(n . E_hat, 0) over its
       // faces is taken between the flat value (|S| = A) and a closed convex body's 1/4 (S = 0).
       const double flatness = std::min(1.0, length / element.Area);
-      const Vector3 lit = flatness * h + (1.0 - flatness) * 0.25 * total.Magnitude();
+      const Vector3 lit =
+        flatness * h + (1.0 - flatness) * (0.25 * total.Magnitude() + element.ClosureIrradiance).cwiseMax(0.0);
       const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
@@ -429,7 +526,8 @@ void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIr
     const Index f = elements.Volumes.SolverFaces[s];
     const Vector3 normal = element.Side * elements.FaceNormals[f];
     const double area = elements.CumulativeArea[s + 1] - elements.CumulativeArea[s];
-    const Vector3 b = Reflect(this->Materials.Reflectance[f], total.Received(normal), this->Materials.Emission[f]);
+    const Vector3 h = (total.Received(normal) + element.ClosureIrradiance).cwiseMax(0.0); // as post-processing
+    const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     scalarPower += area * b;
     power += (area * normal) * b.transpose();
     peak = std::max(peak, b.mean());
@@ -519,7 +617,9 @@ void RadiositySolver::PostProcess()
             h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
             continue;
           }
-          h[f] = irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]);
+          h[f] = (irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]) +
+            elements[leaves[i].Element].ClosureIrradiance)
+                   .cwiseMax(0.0);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
       }
@@ -539,7 +639,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]);
+    const Vector3 h = (irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]) + leaf.ClosureIrradiance).cwiseMax(0.0);
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;
@@ -633,6 +733,10 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Threshold = epsilon * this->Stats.EmittedPower;
     start = Clock::now();
     const std::int64_t splits = this->Refine(refineProgress);
+    if (settings.FormFactorClosure && (splits > 0 || this->Stats.RefinementPasses == 0) && !this->Stats.Aborted)
+    {
+      this->CloseFormFactors(); // the links changed: so did the leaves' form factor sums
+    }
     if (this->Stats.BudgetReached == Budget::None)
     {
       this->Stats.EpsilonReached = epsilon;
@@ -645,6 +749,10 @@ bool RadiositySolver::Solve(const Progress& progress)
     }
     start = Clock::now();
     this->Gather();
+    if (settings.FormFactorClosure)
+    {
+      this->ApplyClosure(TransportElements::Root, Vector3::Zero());
+    }
     this->Stats.GatherSeconds += SecondsSince(start);
     start = Clock::now();
     this->PushPull(TransportElements::Root, DirectionalIrradiance());

@@ -79,7 +79,13 @@ private:
   /// Whether opening element e (if it is not open yet) and adding `links` more links stays
   /// within the budgets; records the first budget that says no.
   bool WithinBudget(Index e, std::int64_t links);
-  void Gather();
+  /// With unitRadiosity, every source counts as radiosity 1: the irradiance is then the
+  /// receivers' form factors, which CloseFormFactors sums up.
+  void Gather(bool unitRadiosity = false);
+  /// Sets every leaf's ClosureShare from its form factor sum (FormFactorClosure.h).
+  void CloseFormFactors();
+  /// After a gather: every leaf's ClosureIrradiance, from the uncertain irradiance of its links.
+  void ApplyClosure(Index e, const Vector3& uncertainAbove);
   void PushPull(Index e, const DirectionalIrradiance& above);
   /// Volume clustering: a leaf cluster's power from all its faces, each lit by `total`.
   void PushToFaces(TransportElement& element, const DirectionalIrradiance& total);
