@@ -1,0 +1,489 @@
+"""/usr/bin/python3 Testing/Benchmarks/cost_against_polygons.py [--out Documentation] [--cache DIR] ...
+
+Cost against polygon count, issue 5's second chart (the paper's figure 7): one fixed layout, the
+museum of vtkRadiositySceneSource made once at --largest triangles and reduced by VTK's
+vtkQuadricDecimation to each smaller size of --sizes. Decimation drops cell data, so each
+decimated face takes every cell array of the original face nearest to its centroid
+(vtkStaticCellLocator); the emitted power of each size is printed against the original's.
+Meshes (and FaceCluster's hierarchy of each) are kept in --cache.
+
+For each size and method (FaceCluster at Epsilon --epsilon over a hierarchy built once per size,
+its time written apart; Progressive at --progressive-tolerance; VolumeCluster, HRVC, when the
+build has it) every solve runs in its own child process with a --limit seconds time limit: solve
+wall and CPU seconds, peak resident memory of the child (VmHWM) after reading the mesh and after
+the solve (their difference is the solve's own memory), and the solve's statistics (elements,
+links, rays). A method over the limit at one size is not run at larger sizes. Runs shorter than
+--single-run-above seconds are repeated --runs times (the median counts). Writes
+cost-against-polygons.csv to --out and cost_against_polygons.png to --out/images, and prints the
+growth of each method's solve time between sizes (Documentation/cost-against-polygons.md quotes a
+run). PYTHONPATH=build/python; matplotlib (python3-matplotlib) draws the chart.
+"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+from fcr import files, vtkFaceClusterHierarchy, vtkVectorRadiositySolve
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.join(SOURCE, "Testing", "Python"))
+from meshes import cell_areas  # noqa: E402 (the tests' helper)
+# The methods in the order they are run and drawn; a method the build lacks is skipped.
+METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
+STATISTICS = ("Elements", "LeafElements", "Links", "RaysCast", "Shots", "Converged", "UnshotFraction",
+              "EmittedPower", "EnergyResidual")
+
+
+def numbers(text, kind=float):
+    return [kind(float(v)) for v in text.split(",") if v]
+
+
+def available_methods():
+    """Method name -> value for the methods vtkVectorRadiositySolve of this build has."""
+    found = {}
+    for name, constant in METHOD_NAMES.items():
+        if hasattr(vtkVectorRadiositySolve, constant):
+            found[name] = getattr(vtkVectorRadiositySolve, constant)
+        else:
+            print(f"{name}: not in this build (vtkVectorRadiositySolve.{constant} missing), skipped", flush=True)
+    return found
+
+
+def peak_mib():
+    """The process's peak and current resident memory, MiB (Linux /proc/self/status)."""
+    values = {}
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith(("VmHWM:", "VmRSS:")):
+                key, amount = line.split(":")
+                values[key] = float(amount.split()[0]) / 1024.0
+    return values["VmHWM"]
+
+
+# --- The meshes -----------------------------------------------------------------------------
+
+def emitted_power(mesh):
+    """Sum over faces of area x emission (mean of the channels), W."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    emission = vtk_to_numpy(mesh.GetCellData().GetArray("Emission"))
+    return float((cell_areas(mesh) * emission.mean(axis=1)).sum())
+
+
+def face_normals(mesh):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+
+    normals = vtkPolyDataNormals()
+    normals.SetInputData(mesh)
+    normals.ComputePointNormalsOff()
+    normals.ComputeCellNormalsOn()
+    normals.ConsistencyOff()  # keep each face's own orientation: it decides which side emits
+    normals.AutoOrientNormalsOff()
+    normals.SplittingOff()
+    normals.Update()
+    return vtk_to_numpy(normals.GetOutput().GetCellData().GetNormals())
+
+
+def decimate(original, target):
+    """`original` reduced to about `target` triangles by vtkQuadricDecimation, every cell array
+    taken from the original face nearest to each new face's centroid."""
+    import numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkStaticCellLocator
+    from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
+    from vtkmodules.vtkFiltersCore import vtkCellCenters
+    from vtkmodules.vtkCommonCore import reference
+
+    decimation = vtkQuadricDecimation()
+    decimation.SetInputData(original)
+    decimation.SetTargetReduction(1.0 - target / original.GetNumberOfCells())
+    decimation.VolumePreservationOn()  # keeps thin parts (the lamps, the flagstone joints) in place
+    decimation.Update()
+    reduced = vtkPolyData()
+    reduced.ShallowCopy(decimation.GetOutput())
+    reduced.GetCellData().Initialize()
+    reduced.GetPointData().Initialize()
+
+    centres = vtkCellCenters()
+    centres.SetInputData(reduced)
+    centres.Update()
+    centroids = vtk_to_numpy(centres.GetOutput().GetPoints().GetData())
+    locator = vtkStaticCellLocator()
+    locator.SetDataSet(original)
+    locator.BuildLocator()
+    nearest = numpy.empty(len(centroids), dtype=numpy.int64)
+    closest, cell, sub, distance = [0.0, 0.0, 0.0], reference(0), reference(0), reference(0.0)
+    for i, c in enumerate(centroids):
+        locator.FindClosestPoint(c, closest, cell, sub, distance)
+        nearest[i] = cell.get()
+
+    source = original.GetCellData()
+    for a in range(source.GetNumberOfArrays()):
+        array = source.GetAbstractArray(a)
+        values = vtk_to_numpy(array)[nearest]
+        copy = numpy_to_vtk(numpy.ascontiguousarray(values), deep=1, array_type=array.GetDataType())
+        copy.SetName(array.GetName())
+        reduced.GetCellData().AddArray(copy)
+    reduced.GetFieldData().ShallowCopy(original.GetFieldData())  # PartNames
+
+    # Edge collapses may turn a face over; its emission and reflection would then face the wrong way.
+    flipped = int((numpy.einsum("ij,ij->i", face_normals(reduced), face_normals(original)[nearest]) < 0.0).sum())
+    return reduced, flipped
+
+
+def museum_meshes(sizes, largest, cache):
+    """Path of the cached museum mesh of each size (made when missing), printing each one's
+    emitted power against the original's."""
+    from fcr.scenes import make_scene
+
+    os.makedirs(cache, exist_ok=True)
+    original_path = os.path.join(cache, f"museum_{largest}.vtp")
+    if os.path.isfile(original_path):
+        original = files.read_mesh(original_path)
+    else:
+        start = time.monotonic()
+        source = make_scene("museum", faces=largest)
+        source.Update()
+        original = source.GetOutput()
+        files.write_mesh(original, original_path)
+        print(f"museum: {original.GetNumberOfCells():,} triangles in {time.monotonic() - start:.1f} s "
+              f"-> {original_path}", flush=True)
+    power = emitted_power(original)
+    meshes = {}
+    for size in sorted(sizes, reverse=True):
+        path = original_path if size >= largest else os.path.join(cache, f"museum_{largest}_to_{size}.vtp")
+        note = "the original"
+        if size < largest and not os.path.isfile(path):
+            start = time.monotonic()
+            reduced, flipped = decimate(original, size)
+            files.write_mesh(reduced, path)
+            note = f"decimated in {time.monotonic() - start:.1f} s, {flipped:,} faces turned over"
+        elif size < largest:
+            note = "cached"
+        mesh = original if path == original_path else files.read_mesh(path)
+        ratio = emitted_power(mesh) / power if power > 0.0 else float("nan")
+        print(f"museum at {size:,}: {mesh.GetNumberOfCells():,} triangles ({note}); emitted power "
+              f"{emitted_power(mesh):.4g} W, {ratio:.4f} of the original's {power:.4g} W", flush=True)
+        meshes[size] = dict(path=path, triangles=mesh.GetNumberOfCells(), power_ratio=ratio)
+    return meshes
+
+
+# --- One child process per measurement ------------------------------------------------------
+
+def child_hierarchy(mesh_path, out_path):
+    """Child: builds the face cluster hierarchy of the mesh and writes the mesh with it."""
+    mesh = files.read_mesh(mesh_path)
+    loaded = peak_mib()
+    hierarchy = vtkFaceClusterHierarchy()
+    hierarchy.SetInputData(mesh)
+    start, start_cpu = time.monotonic(), time.process_time()
+    hierarchy.Update()
+    seconds, cpu = time.monotonic() - start, time.process_time() - start_cpu
+    peak = peak_mib()
+    files.write_mesh(hierarchy.GetOutput(), out_path)
+    return dict(seconds=seconds, cpu_seconds=cpu, load_mib=loaded, peak_mib=peak)
+
+
+def child_solve(mesh_path, method, settings):
+    """Child: one solve of the mesh by `method`; its times, memory and statistics."""
+    mesh = files.read_mesh(mesh_path)
+    loaded = peak_mib()
+    solver = vtkVectorRadiositySolve()
+    solver.SetInputData(mesh)
+    solver.SetMethod(method)
+    solver.SetEpsilon(settings["epsilon"])
+    solver.SetProgressiveTolerance(settings["progressive_tolerance"])
+    solver.SetNumberOfThreads(settings["threads"])
+    start, start_cpu = time.monotonic(), time.process_time()
+    solver.Update()
+    seconds, cpu = time.monotonic() - start, time.process_time() - start_cpu
+    result = dict(seconds=seconds, cpu_seconds=cpu, load_mib=loaded, peak_mib=peak_mib())
+    field = solver.GetOutput().GetFieldData()
+    for name in STATISTICS:
+        array = field.GetArray("RadiositySolve" + name)
+        result[name] = array.GetValue(0) if array is not None else None
+    if field.GetArray("RadiositySolveMethod") is None:
+        result["error"] = "the solve wrote no statistics (refused its input?)"
+    return result
+
+
+def in_child(arguments, limit):
+    """Runs this script with `arguments` in a child process; its JSON answer, "over" when it
+    took longer than `limit` seconds (the child is killed), or an error text."""
+    command = [sys.executable, os.path.abspath(__file__)] + arguments
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=limit)
+    except subprocess.TimeoutExpired:
+        return "over"
+    lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
+    if done.returncode != 0 or not lines:
+        return f"exit status {done.returncode}: {done.stderr.strip()[-500:]}"
+    answer = json.loads(lines[-1])
+    return answer.get("error", answer)
+
+
+def hierarchy_of(mesh, cache, limit):
+    """The mesh with its hierarchy in the cache (built in a child when missing) and the build's
+    measurement."""
+    path = mesh["path"].replace(".vtp", "_hierarchy.vtp")
+    record = path.replace(".vtp", ".json")
+    if os.path.isfile(path) and os.path.isfile(record):
+        with open(record) as f:
+            return path, json.load(f)
+    answer = in_child(["--child-hierarchy", mesh["path"], path], limit)
+    if not isinstance(answer, dict):
+        return None, answer
+    with open(record, "w") as f:
+        json.dump(answer, f)
+    return path, answer
+
+
+def measure(method_name, method, mesh_path, settings, args):
+    """Median of up to --runs child solves (one when the first takes over --single-run-above s),
+    or the reason there is none ("over" the limit, or an error)."""
+    answers = []
+    while len(answers) < args.runs and not (answers and answers[0]["seconds"] > args.single_run_above):
+        answer = in_child(["--child-solve", mesh_path, str(method), json.dumps(settings)], args.limit)
+        if not isinstance(answer, dict):
+            return answer
+        answers.append(answer)
+    row = {key: statistics.median(a[key] for a in answers) for key in ("seconds", "cpu_seconds", "load_mib", "peak_mib")}
+    row.update({name: answers[-1][name] for name in STATISTICS})
+    row["runs"] = len(answers)
+    return row
+
+
+# --- The chart and the table ----------------------------------------------------------------
+
+def chart(rows, path, title, limit):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    figure, axes = plt.subplots(1, 2, figsize=(12, 5), layout="tight")
+    figure.suptitle(title)
+    styles = {"FaceCluster": ("tab:blue", "o"), "VolumeCluster": ("tab:green", "^"), "Progressive": ("tab:orange", "s")}
+    for method, (colour, marker) in styles.items():
+        points = sorted((r for r in rows if r["method"] == method and r["status"] == "ok"), key=lambda r: r["triangles"])
+        over = [r for r in rows if r["method"] == method and r["status"] == "over limit"]
+        if not points and not over:
+            continue
+        x = [r["triangles"] for r in points]
+        axes[0].plot(x, [r["seconds"] for r in points], marker=marker, color=colour, label=f"{method} solve")
+        axes[0].plot(x, [r["cpu_seconds"] for r in points], marker=marker, color=colour, linestyle=":", alpha=0.6,
+                     label=f"{method} solve, CPU seconds (all threads)")
+        axes[1].plot(x, [r["solve_mib"] for r in points], marker=marker, color=colour,
+                     label=f"{method} solve's own memory")
+        axes[1].plot(x, [r["peak_mib"] for r in points], marker=marker, color=colour, linestyle=":", alpha=0.6,
+                     label=f"{method} peak of the process")
+        if method == "FaceCluster":
+            axes[0].plot(x, [r["hierarchy_seconds"] for r in points], marker=marker, color=colour, linestyle="--",
+                         fillstyle="none", label="FaceCluster hierarchy (once per model)")
+        for r in over:
+            axes[0].plot([r["triangles"]], [limit], marker="x", color=colour, markersize=10, linestyle="none",
+                         label=f"{method} over {limit / 60:g} min")
+    axes[0].axhline(limit, color="grey", linestyle="--", linewidth=0.8)
+    axes[0].annotate(f"time limit, {limit / 60:g} min", (max(r["triangles"] for r in rows), limit),
+                     textcoords="offset points", xytext=(0, -10), fontsize=7, color="grey", ha="right")
+    axes[0].set_ylabel("wall seconds (2 cores, shared; median of runs under 30 s)")
+    axes[1].set_ylabel("resident memory, MiB")
+    for axis in axes:
+        axis.set_xscale("log")
+        axis.set_yscale("log")
+        axis.set_xlabel("triangles (museum, quadric decimation of the largest)")
+        axis.set_xticks(sorted({r["triangles"] for r in rows}))
+        axis.set_xticklabels([f"{r / 1000:.0f}k" for r in sorted({r["triangles"] for r in rows})])
+        axis.minorticks_off()
+        axis.grid(True, which="major", alpha=0.3)
+        axis.legend(fontsize=7, loc="upper left")
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
+def growth_table(rows):
+    """Markdown: each method's solve time and memory at each size, and the growth between the
+    smallest and the largest size it finished."""
+    sizes = sorted({int(r["triangles"]) for r in rows})
+    methods = [m for m in METHOD_NAMES if any(r["method"] == m for r in rows)]
+    lines = ["| method | " + " | ".join(f"{s:,}" for s in sizes) + " |", "| --- |" + " ---: |" * len(sizes)]
+    for method in methods:
+        cells = []
+        for size in sizes:
+            r = next((r for r in rows if r["method"] == method and r["triangles"] == size), None)
+            if r is None or r["status"] == "not run":
+                cells.append("not run")
+            elif r["status"] != "ok":
+                cells.append(r["status"])
+            else:
+                cells.append(f"{r['seconds']:.3g} s, {r['solve_mib']:.0f} MiB")
+        lines.append(f"| {method} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def growth(rows, small, large):
+    """Per method, the solve-time ratio from `small` to `large` triangles (nearest sizes)."""
+    text = []
+    for method in METHOD_NAMES:
+        done = {r["size"]: r for r in rows if r["method"] == method and r["status"] == "ok"}
+        if small in done and large in done:
+            ratio = done[large]["seconds"] / done[small]["seconds"]
+            text.append(f"{method}: solve {done[small]['seconds']:.3g} s at {int(done[small]['triangles']):,} -> "
+                        f"{done[large]['seconds']:.3g} s at {int(done[large]['triangles']):,} triangles: {ratio:.2f}x "
+                        f"(CPU {done[large]['cpu_seconds'] / done[small]['cpu_seconds']:.2f}x, memory "
+                        f"{done[large]['solve_mib'] / max(done[small]['solve_mib'], 1e-9):.2f}x)")
+        elif any(r["method"] == method for r in rows):
+            text.append(f"{method}: not finished at both {small:,} and {large:,}")
+    return "\n".join(text)
+
+
+def read_rows(path):
+    texts = ("scene", "method", "setting", "status")
+    with open(path, newline="") as f:
+        return [{k: (v if k in texts else float(v) if v not in ("", "None") else None) for k, v in row.items()}
+                for row in csv.DictReader(f)]
+
+
+def report(rows, out, limit, smallest_growth, largest_growth):
+    picture = os.path.join(out, "images", "cost_against_polygons.png")
+    chart(rows, picture, "Museum, one layout reduced by quadric decimation: solve cost against triangle count",
+          limit)
+    print(growth_table(rows))
+    print(growth(rows, smallest_growth, largest_growth))
+    return picture
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--largest", type=int, default=1_000_000, help="triangles of the museum as made")
+    parser.add_argument("--sizes", default="1000000,300000,100000,30000,10000",
+                        help="triangle counts (the largest is the museum as made, the rest decimated)")
+    parser.add_argument("--methods", default=",".join(METHOD_NAMES), help="methods to run")
+    parser.add_argument("--epsilon", type=float, default=1e-4, help="FaceCluster's and VolumeCluster's Epsilon")
+    parser.add_argument("--progressive-tolerance", type=float, default=0.1,
+                        help="Progressive's ProgressiveTolerance (unshot fraction at which it stops)")
+    parser.add_argument("--runs", type=int, default=3, help="timed runs per size and method (the median counts)")
+    parser.add_argument("--single-run-above", type=float, default=30.0,
+                        help="solves whose first run takes longer are run once")
+    parser.add_argument("--limit", type=float, default=600.0, help="seconds a child may take")
+    parser.add_argument("--threads", type=int, default=0)
+    parser.add_argument("--growth", default="100000,1000000", help="the two sizes whose time ratio is printed")
+    parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
+    parser.add_argument("--cache", default="cost-against-polygons-cache", help="where the meshes are kept")
+    parser.add_argument("--meshes-only", action="store_true", help="only make (or check) the cached meshes")
+    parser.add_argument("--require-all", action="store_true",
+                        help="fail unless every size and method was measured (the smoke run)")
+    parser.add_argument("--redraw", action="store_true", help="only draw the chart and print the table from --out's CSV")
+    parser.add_argument("--child-hierarchy", nargs=2, help=argparse.SUPPRESS)
+    parser.add_argument("--child-solve", nargs=3, help=argparse.SUPPRESS)
+    args = parser.parse_args()
+    small, large = numbers(args.growth, int)
+    if args.child_hierarchy:
+        print(json.dumps(child_hierarchy(*args.child_hierarchy)))
+        return 0
+    if args.child_solve:
+        mesh_path, method, settings = args.child_solve
+        print(json.dumps(child_solve(mesh_path, int(method), json.loads(settings))))
+        return 0
+    table = os.path.join(args.out, "cost-against-polygons.csv")
+    if args.redraw:
+        report(read_rows(table), args.out, args.limit, small, large)
+        return 0
+
+    sizes = sorted(numbers(args.sizes, int))
+    if sizes[-1] > args.largest:
+        print(f"error: size {sizes[-1]:,} is above --largest {args.largest:,}")
+        return 1
+    available = available_methods()
+    wanted = [m for m in args.methods.split(",") if m]
+    unknown = [m for m in wanted if m not in METHOD_NAMES]
+    if unknown:
+        print(f"error: unknown methods {', '.join(unknown)}; the methods are {', '.join(METHOD_NAMES)}")
+        return 1
+    methods = {m: v for m, v in available.items() if m in wanted}
+    meshes = museum_meshes(sizes, args.largest, args.cache)
+    if args.meshes_only:
+        return 0
+    settings = dict(epsilon=args.epsilon, progressive_tolerance=args.progressive_tolerance, threads=args.threads)
+    knobs = {"FaceCluster": f"Epsilon {args.epsilon:g}", "VolumeCluster": f"Epsilon {args.epsilon:g}",
+             "Progressive": f"ProgressiveTolerance {args.progressive_tolerance:g}"}
+
+    rows, stopped = [], {}
+    for size in sizes:
+        mesh = meshes[size]
+        hierarchy_path, hierarchy = None, None
+        for method_name, method in methods.items():
+            row = dict(scene="museum", size=size, triangles=mesh["triangles"], power_ratio=mesh["power_ratio"],
+                       method=method_name, setting=knobs[method_name], status="ok")
+            if method_name in stopped:
+                row["status"] = "not run"
+                print(f"{method_name} at {mesh['triangles']:,}: not run ({stopped[method_name]} at a smaller size)")
+                rows.append(row)
+                continue
+            path = mesh["path"]
+            if method_name == "FaceCluster":
+                if hierarchy_path is None:
+                    hierarchy_path, hierarchy = hierarchy_of(mesh, args.cache, args.limit)
+                    if hierarchy_path is not None:
+                        print(f"hierarchy at {mesh['triangles']:,}: {hierarchy['seconds']:.2f} s (CPU "
+                              f"{hierarchy['cpu_seconds']:.2f} s), peak {hierarchy['peak_mib']:.0f} MiB", flush=True)
+                if hierarchy_path is None:
+                    answer = "over" if hierarchy == "over" else f"hierarchy: {hierarchy}"
+                else:
+                    path = hierarchy_path
+                    row.update(hierarchy_seconds=hierarchy["seconds"], hierarchy_peak_mib=hierarchy["peak_mib"])
+                    answer = measure(method_name, method, path, settings, args)
+            else:
+                answer = measure(method_name, method, path, settings, args)
+            if answer == "over":
+                row["status"] = "over limit"
+                stopped[method_name] = f"over {args.limit / 60:g} min"
+                print(f"{method_name} at {mesh['triangles']:,}: over {args.limit:g} s, not run at larger sizes",
+                      flush=True)
+            elif not isinstance(answer, dict):
+                row["status"] = "failed"
+                stopped[method_name] = "failed"
+                print(f"error: {method_name} at {mesh['triangles']:,} failed: {answer}", flush=True)
+            else:
+                row.update(answer)
+                row["solve_mib"] = answer["peak_mib"] - answer["load_mib"]
+                print(f"{method_name} at {mesh['triangles']:,}: {answer['seconds']:.3f} s (CPU "
+                      f"{answer['cpu_seconds']:.3f} s, {answer['runs']} runs), peak {answer['peak_mib']:.0f} MiB, "
+                      f"solve's own {row['solve_mib']:.0f} MiB, {answer['Elements']} elements, "
+                      f"{answer['Links']} links, {answer['RaysCast']} rays", flush=True)
+            rows.append(row)
+
+    os.makedirs(args.out, exist_ok=True)
+    fields = ["scene", "size", "triangles", "power_ratio", "method", "setting", "status", "runs", "seconds",
+              "cpu_seconds", "load_mib", "peak_mib", "solve_mib", "hierarchy_seconds", "hierarchy_peak_mib"]
+    fields += list(STATISTICS)
+    with open(table, "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=fields)
+        writer.writeheader()
+        writer.writerows(rows)
+    picture = report(rows, args.out, args.limit, small, large)
+    print(f"-> {table}, {picture}")
+
+    # A failed solve is an error; with --require-all (the smoke run) so is any size and method
+    # without a measurement with positive times, or a method missing from the build.
+    written = read_rows(table)
+    failed = [r for r in written if r["status"] == "failed"]
+    unmeasured = [r for r in written if r["status"] != "ok" or not (r["seconds"] > 0.0 and r["cpu_seconds"] > 0.0)]
+    pairs = {(r["size"], r["method"]) for r in written}
+    complete = len(written) == len(pairs) == len(sizes) * len(METHOD_NAMES)
+    if failed or (args.require_all and (unmeasured or not complete)):
+        print(f"error: {len(failed)} failed and {len(unmeasured)} unmeasured of {len(written)} rows in {table} "
+              f"({len(sizes)} sizes "
+              f"x {len(METHOD_NAMES)} methods expected)")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
