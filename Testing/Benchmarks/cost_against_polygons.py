@@ -35,7 +35,8 @@ from meshes import cell_areas  # noqa: E402 (the tests' helper)
 # The methods in the order they are run and drawn; a method the build lacks is skipped.
 METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
 STATISTICS = ("Elements", "LeafElements", "Links", "RaysCast", "Shots", "Converged", "UnshotFraction",
-              "EmittedPower", "EnergyResidual")
+              "EmittedPower", "EnergyResidual", "SetupSeconds", "RefineSeconds", "GatherSeconds", "PushPullSeconds",
+              "PostProcessSeconds")
 
 
 def numbers(text, kind=float):
@@ -89,9 +90,10 @@ def face_normals(mesh):
     return vtk_to_numpy(normals.GetOutput().GetCellData().GetNormals())
 
 
-def decimate(original, target):
-    """`original` reduced to about `target` triangles by vtkQuadricDecimation, every cell array
-    taken from the original face nearest to each new face's centroid."""
+def decimate(original, larger, target):
+    """`larger` (the original or a decimation of it) reduced to about `target` triangles by
+    vtkQuadricDecimation, every cell array taken from the `original` face nearest to each new
+    face's centroid."""
     import numpy
     from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
     from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkStaticCellLocator
@@ -100,8 +102,8 @@ def decimate(original, target):
     from vtkmodules.vtkCommonCore import reference
 
     decimation = vtkQuadricDecimation()
-    decimation.SetInputData(original)
-    decimation.SetTargetReduction(1.0 - target / original.GetNumberOfCells())
+    decimation.SetInputData(larger)
+    decimation.SetTargetReduction(1.0 - target / larger.GetNumberOfCells())
     decimation.VolumePreservationOn()  # keeps thin parts (the lamps, the flagstone joints) in place
     decimation.Update()
     reduced = vtkPolyData()
@@ -155,17 +157,19 @@ def museum_meshes(sizes, largest, cache):
               f"-> {original_path}", flush=True)
     power = emitted_power(original)
     meshes = {}
+    larger = original  # each size is decimated from the next larger one: far fewer collapses in all
     for size in sorted(sizes, reverse=True):
         path = original_path if size >= largest else os.path.join(cache, f"museum_{largest}_to_{size}.vtp")
         note = "the original"
         if size < largest and not os.path.isfile(path):
             start = time.monotonic()
-            reduced, flipped = decimate(original, size)
+            reduced, flipped = decimate(original, larger, size)
             files.write_mesh(reduced, path)
             note = f"decimated in {time.monotonic() - start:.1f} s, {flipped:,} faces turned over"
         elif size < largest:
             note = "cached"
         mesh = original if path == original_path else files.read_mesh(path)
+        larger = mesh
         ratio = emitted_power(mesh) / power if power > 0.0 else float("nan")
         print(f"museum at {size:,}: {mesh.GetNumberOfCells():,} triangles ({note}); emitted power "
               f"{emitted_power(mesh):.4g} W, {ratio:.4f} of the original's {power:.4g} W", flush=True)
@@ -227,12 +231,12 @@ def in_child(arguments, limit):
     return answer.get("error", answer)
 
 
-def hierarchy_of(mesh, cache, limit):
-    """The mesh with its hierarchy in the cache (built in a child when missing) and the build's
-    measurement."""
+def hierarchy_of(mesh, limit, reuse):
+    """The mesh with its hierarchy, built in a child (or, with `reuse`, kept from before in the
+    cache) and the build's measurement."""
     path = mesh["path"].replace(".vtp", "_hierarchy.vtp")
     record = path.replace(".vtp", ".json")
-    if os.path.isfile(path) and os.path.isfile(record):
+    if reuse and os.path.isfile(path) and os.path.isfile(record):
         with open(record) as f:
             return path, json.load(f)
     answer = in_child(["--child-hierarchy", mesh["path"], path], limit)
@@ -256,6 +260,24 @@ def measure(method_name, method, mesh_path, settings, args):
     row.update({name: answers[-1][name] for name in STATISTICS})
     row["runs"] = len(answers)
     return row
+
+
+def recorded(method_name, method, mesh_path, settings, args):
+    """measure(), its answer (a measurement or "over") kept in --cache with the time it was
+    taken; with the method in --reuse, an answer kept before is used instead of a new run."""
+    setting = "_".join(f"{key}{value:g}" for key, value in sorted(settings.items()))
+    path = os.path.join(args.cache, f"measured_{method_name}_{os.path.basename(mesh_path)[:-4]}_{setting}.json")
+    if method_name in args.reuse.split(",") and os.path.isfile(path):
+        with open(path) as f:
+            kept = json.load(f)
+        print(f"{method_name}: reusing the measurement of {kept['measured_at']} ({path})", flush=True)
+        return kept["answer"], kept["measured_at"]
+    measured_at = time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    answer = measure(method_name, method, mesh_path, settings, args)
+    if answer == "over" or isinstance(answer, dict):
+        with open(path, "w") as f:
+            json.dump(dict(answer=answer, measured_at=measured_at), f)
+    return answer, measured_at
 
 
 # --- The chart and the table ----------------------------------------------------------------
@@ -289,6 +311,13 @@ def chart(rows, path, title, limit):
         for r in over:
             axes[0].plot([r["triangles"]], [limit], marker="x", color=colour, markersize=10, linestyle="none",
                          label=f"{method} over {limit / 60:g} min")
+    # A line of slope 1 (cost proportional to the triangle count) to read the others against.
+    measured = [r for r in rows if r["status"] == "ok"]
+    if measured:
+        low, high = min(r["triangles"] for r in rows), max(r["triangles"] for r in rows)
+        start = min(r["seconds"] for r in measured)
+        axes[0].plot([low, high], [start, start * high / low], color="grey", linestyle="-.", linewidth=0.8,
+                     label="proportional to triangles")
     axes[0].axhline(limit, color="grey", linestyle="--", linewidth=0.8)
     axes[0].annotate(f"time limit, {limit / 60:g} min", (max(r["triangles"] for r in rows), limit),
                      textcoords="offset points", xytext=(0, -10), fontsize=7, color="grey", ha="right")
@@ -299,10 +328,11 @@ def chart(rows, path, title, limit):
         axis.set_yscale("log")
         axis.set_xlabel("triangles (museum, quadric decimation of the largest)")
         axis.set_xticks(sorted({r["triangles"] for r in rows}))
-        axis.set_xticklabels([f"{r / 1000:.0f}k" for r in sorted({r["triangles"] for r in rows})])
+        axis.set_xticklabels([f"{t / 1e6:.2g}M" if t >= 1e6 else f"{t / 1e3:.0f}k"
+                              for t in sorted({r["triangles"] for r in rows})])
         axis.minorticks_off()
         axis.grid(True, which="major", alpha=0.3)
-        axis.legend(fontsize=7, loc="upper left")
+        axis.legend(fontsize=7, loc="best")
     figure.savefig(path, dpi=100)
     plt.close(figure)
 
@@ -344,7 +374,7 @@ def growth(rows, small, large):
 
 
 def read_rows(path):
-    texts = ("scene", "method", "setting", "status")
+    texts = ("scene", "method", "setting", "status", "measured_at")
     with open(path, newline="") as f:
         return [{k: (v if k in texts else float(v) if v not in ("", "None") else None) for k, v in row.items()}
                 for row in csv.DictReader(f)]
@@ -376,6 +406,8 @@ def main():
     parser.add_argument("--growth", default="100000,1000000", help="the two sizes whose time ratio is printed")
     parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
     parser.add_argument("--cache", default="cost-against-polygons-cache", help="where the meshes are kept")
+    parser.add_argument("--reuse", default="",
+                        help="methods whose measurements kept in --cache are reused (e.g. Progressive)")
     parser.add_argument("--meshes-only", action="store_true", help="only make (or check) the cached meshes")
     parser.add_argument("--require-all", action="store_true",
                         help="fail unless every size and method was measured (the smoke run)")
@@ -429,7 +461,7 @@ def main():
             path = mesh["path"]
             if method_name == "FaceCluster":
                 if hierarchy_path is None:
-                    hierarchy_path, hierarchy = hierarchy_of(mesh, args.cache, args.limit)
+                    hierarchy_path, hierarchy = hierarchy_of(mesh, args.limit, "FaceCluster" in args.reuse.split(","))
                     if hierarchy_path is not None:
                         print(f"hierarchy at {mesh['triangles']:,}: {hierarchy['seconds']:.2f} s (CPU "
                               f"{hierarchy['cpu_seconds']:.2f} s), peak {hierarchy['peak_mib']:.0f} MiB", flush=True)
@@ -438,9 +470,9 @@ def main():
                 else:
                     path = hierarchy_path
                     row.update(hierarchy_seconds=hierarchy["seconds"], hierarchy_peak_mib=hierarchy["peak_mib"])
-                    answer = measure(method_name, method, path, settings, args)
+                    answer, row["measured_at"] = recorded(method_name, method, path, settings, args)
             else:
-                answer = measure(method_name, method, path, settings, args)
+                answer, row["measured_at"] = recorded(method_name, method, path, settings, args)
             if answer == "over":
                 row["status"] = "over limit"
                 stopped[method_name] = f"over {args.limit / 60:g} min"
@@ -460,7 +492,7 @@ def main():
             rows.append(row)
 
     os.makedirs(args.out, exist_ok=True)
-    fields = ["scene", "size", "triangles", "power_ratio", "method", "setting", "status", "runs", "seconds",
+    fields = ["scene", "size", "triangles", "power_ratio", "method", "setting", "status", "measured_at", "runs", "seconds",
               "cpu_seconds", "load_mib", "peak_mib", "solve_mib", "hierarchy_seconds", "hierarchy_peak_mib"]
     fields += list(STATISTICS)
     with open(table, "w", newline="") as f:
