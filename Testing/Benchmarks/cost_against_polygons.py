@@ -289,7 +289,7 @@ def chart(rows, path, title, limit):
     import matplotlib.pyplot as plt
 
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    figure, axes = plt.subplots(1, 2, figsize=(12, 5), layout="tight")
+    figure, axes = plt.subplots(1, 2, figsize=(12, 7), layout="tight")
     figure.suptitle(title)
     styles = {"FaceCluster": ("tab:blue", "o"), "VolumeCluster": ("tab:green", "^"), "Progressive": ("tab:orange", "s")}
     for method, (colour, marker) in styles.items():
@@ -332,7 +332,7 @@ def chart(rows, path, title, limit):
                               for t in sorted({r["triangles"] for r in rows})])
         axis.minorticks_off()
         axis.grid(True, which="major", alpha=0.3)
-        axis.legend(fontsize=7, loc="best")
+        axis.legend(fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2)  # below: no point hidden
     figure.savefig(path, dpi=100)
     plt.close(figure)
 
