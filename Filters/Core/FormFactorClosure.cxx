@@ -45,6 +45,7 @@ bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& cas
   std::int64_t& rays)
 {
   const int samples = elements.SamplesPerElement;
+  const bool twoSided = elements[TransportElements::Root].Kind == ElementKind::BothSides;
   const Eigen::Vector3f* points = elements.SamplePoints(e);
   const Eigen::Vector3f* normals = elements.SampleNormals(e);
   // Rays start a hair in front of the surface, so they cannot meet the face they start on.
@@ -66,7 +67,11 @@ bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& cas
     const Vector3 direction =
       radius * std::cos(angle) * t + radius * std::sin(angle) * b + std::sqrt(std::max(0.0, 1.0 - u)) * n;
     ++rays;
-    if (!caster.ClosestHit(points[k % samples].cast<double>() + offset * n, direction).Hit())
+    const RayHit hit = caster.ClosestHit(points[k % samples].cast<double>() + offset * n, direction);
+    // The back of a one-sided face sends nothing, so what it covers is not light the links
+    // miss: the leaves of a tree of one-sided triangles see each other's backs, and closing
+    // their sums to 1 doubled the error there (L1 4.6% -> 8.8% against the Monte Carlo answer).
+    if (!hit.Hit() || (!twoSided && elements.FaceNormals[hit.Face].dot(direction) >= 0.0))
     {
       return false;
     }

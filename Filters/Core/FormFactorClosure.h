@@ -38,7 +38,8 @@ constexpr int ClosureProbeRays = 32;
 double ClosureShare(double formFactorSum, double uncertainty, bool enclosed);
 
 /// Whether every one of ClosureProbeRays cosine-distributed rays from the element's sample
-/// points meets a face of the scene; `rays` counts the rays cast.
+/// points meets a face of the scene on a side that sends light (the front of a one-sided face,
+/// either side of a two-sided one); `rays` counts the rays cast.
 bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& caster, std::uint64_t seed,
   std::int64_t& rays);
 

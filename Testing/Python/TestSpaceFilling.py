@@ -12,9 +12,12 @@ from fcr.scenes import make_scene
 import meshes
 from pipelines import solve, statistic, with_hierarchy
 
-# Measured (errors are deterministic; the reference's own noise L1 0.017 / 0.018):
-#   pebbles (300, 4,000 faces):   FaceCluster L1 0.082, VolumeCluster 0.143
-#   tree (2,000 leaves, 2,768 faces): FaceCluster L1 0.046, VolumeCluster 0.048
+# Measured (errors are deterministic; the reference's own noise L1 0.017 / 0.018), with the form
+# factor closure (which counts only the lit sides of one-sided faces as enclosing):
+#   pebbles (300, 4,000 faces):   FaceCluster L1 0.082, VolumeCluster 0.141
+#   tree (2,000 leaves, 2,768 faces): FaceCluster L1 0.039, VolumeCluster 0.043
+# (before the closure 0.046 and 0.048; with a closure that took the leaves' backs for enclosing
+# walls, 0.088 and 0.078: this test found that).
 BOUNDS = {"pebbles": 0.10, "tree": 0.06}
 MARGIN = 0.005  # FaceCluster may trail VolumeCluster by this much at most
 
