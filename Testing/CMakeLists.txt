@@ -212,11 +212,12 @@ if (FCR_CLANGXX)
   set_tests_properties(Fuzz.HierarchyDecoding PROPERTIES FIXTURES_REQUIRED fcr_fuzzer TIMEOUT 120)
 endif ()
 
-# Error against time on the Cornell box (run by hand, see Documentation/methods.md), and its smoke
-# run: one setting per method against a tiny reference.
+# Error against time on three scenes (run by hand, see Documentation/methods.md), and its smoke
+# run: one setting per method on small versions of the scenes against tiny references.
 add_test(NAME Benchmark.ErrorAgainstTimeSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
-    --epsilons 1e-2 --tolerances 5e-1 --paths 4 --runs 1
+    --scenes cornell_box,bunny_box,museum --bunny-subdivisions 0 --museum-faces 3000
+    --epsilons 1e-2 --volume-epsilons 1e-2 --tolerances 5e-1 --paths 4 --runs 1 --images
     --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke")
 set_tests_properties(Benchmark.ErrorAgainstTimeSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "error: ;Traceback")

@@ -1,17 +1,22 @@
-"""/usr/bin/python3 Testing/Benchmarks/error_against_time.py [--out Documentation] [--cache DIR] ...
+"""/usr/bin/python3 Testing/Benchmarks/error_against_time.py [--scenes cornell_box,bunny_box,museum] [--out Documentation] [--cache DIR] ...
 
-Error against time on the Cornell box (Data/cornell_box.vtp), issue 5's first chart: face
-cluster radiosity (Method FaceCluster) at a sweep of Epsilon and progressive radiosity (Method
-Progressive) at a sweep of ProgressiveTolerance, each timed (the median wall time of --runs
-updates of vtkVectorRadiositySolve, a single one for settings slower than --single-run-above
-seconds; the hierarchy, which FaceCluster needs and Progressive does
-not, is built once and its time written apart) and measured against a Monte Carlo reference
-(vtkRadiosityReference, --paths per face; cached in --cache, since it takes minutes): the
-area-weighted relative L1 and L2 of the radiosity with the emitters left out
-(fcr.metrics.radiosity_errors). Writes error-against-time.csv to --out and
-error_against_time.png to --out/images, and prints the table of the fastest setting of each
-method that reaches each error in --targets (Documentation/methods.md quotes a run).
-PYTHONPATH=build/python; matplotlib (python3-matplotlib) draws the chart.
+Error against time, issue 5's first chart, on each of --scenes (benchmark_scenes.py: the Cornell
+box, the bunny in a finely tessellated Cornell box, the museum): face cluster radiosity (Method
+FaceCluster) at a sweep of Epsilon, volume clustering (Method VolumeCluster, HRVC, when the build
+has it) at a sweep of Epsilon, and progressive radiosity (Method Progressive) at a sweep of
+ProgressiveTolerance, each timed (the median wall time of --runs updates of
+vtkVectorRadiositySolve, a single one for settings slower than --single-run-above seconds; the
+hierarchy, which FaceCluster needs and the others do not, is built once and its time written
+apart) and measured against a Monte Carlo reference (vtkRadiosityReference, the scene's paths per
+face; cached in --cache, since it takes minutes): the area-weighted relative L1 and L2 of the
+radiosity with the emitters left out (fcr.metrics.radiosity_errors), per face and over the regions
+of a fixed grid (fcr.metrics.grid_regions), and with --images the RMSE and PSNR of a picture from
+the scene's camera against the reference's picture. Writes error-against-time-SCENE.csv to --out
+and error_against_time_SCENE.png to --out/images (rows of the methods run replace those rows of
+an existing CSV, so methods can be run one at a time), and prints per scene the table of the
+fastest setting of each method that reaches each error in the scene's targets
+(Documentation/methods.md quotes runs). PYTHONPATH=build/python; matplotlib
+(python3-matplotlib) draws the charts; --images needs an X server (xvfb-run -a).
 """
 import argparse
 import csv
@@ -20,19 +25,58 @@ import statistics
 import sys
 import time
 
+from typing import NamedTuple
+
+import benchmark_scenes
 from fcr import files, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference, vtkVectorRadiositySolve
 
-SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-METHODS = {"FaceCluster": vtkVectorRadiositySolve.FACE_CLUSTER, "Progressive": vtkVectorRadiositySolve.PROGRESSIVE}
+SOURCE = benchmark_scenes.SOURCE
+# The methods and their accuracy knob, in the charts' order; a method the build lacks is skipped.
+KNOBS = {"FaceCluster": "Epsilon", "VolumeCluster": "Epsilon", "Progressive": "ProgressiveTolerance"}
+METHODS = {name: getattr(vtkVectorRadiositySolve, constant) for name, constant in
+           (("FaceCluster", "FACE_CLUSTER"), ("VolumeCluster", "VOLUME_CLUSTER"), ("Progressive", "PROGRESSIVE"))
+           if hasattr(vtkVectorRadiositySolve, constant)}
+
+
+class Sweep(NamedTuple):
+    """What a scene is measured with: the knob values of each method, the reference's paths per
+    face, the grid of the region metric, the metric and the targets of the table, and a cap on
+    Progressive's shots (0 none) that keeps its runs affordable on large scenes."""
+    make: object
+    values: dict
+    paths: int
+    grid: int
+    table_metric: str
+    targets: tuple
+    maximum_shots: int = 0
+
+
+SWEEPS = {
+    "cornell_box": Sweep(benchmark_scenes.cornell_box,
+                         {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                          "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                          "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
+                         4096, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
+    "bunny_box": Sweep(benchmark_scenes.bunny_box,
+                       {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
+                        "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                        "Progressive": (5e-1, 4e-1, 3e-1)},
+                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=2000),
+    "museum": Sweep(benchmark_scenes.museum,
+                    {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
+                     "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                     "Progressive": (5e-1, 3e-1, 1e-1, 3e-2)},
+                    2048, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
+}
 
 
 def numbers(text):
     return [float(v) for v in text.split(",") if v]
 
 
-def cached_reference(mesh, paths, seed, threads, cache):
+def cached_reference(scene, mesh, paths, seed, threads, cache):
     """The Monte Carlo reference with `paths` per face, read from `cache` when computed before."""
-    path = os.path.join(cache, f"cornell_box_reference_{paths}_seed{seed}.vtp")
+    path = os.path.join(cache, f"{scene}_{mesh.GetNumberOfCells()}_reference_{paths}_seed{seed}.vtp")
     if os.path.isfile(path):
         print(f"reference: {path} (cached)", flush=True)
         return files.read_mesh(path)
@@ -54,9 +98,10 @@ def statistic(data, name):
     return array.GetValue(0) if array is not None else None
 
 
-def run(method, knob, value, hierarchy_output, threads, runs, single_above):
+def run(method, knob, value, hierarchy_output, threads, runs, single_above, maximum_shots, time_limit):
     """Median wall and CPU seconds (all threads) of `runs` solves (one only when it takes more
-    than `single_above` seconds), how many ran, and the last solve's output."""
+    than `single_above` seconds), how many ran, and the last solve's output. `maximum_shots`
+    caps Progressive, `time_limit` (seconds) the refinement of the others (0: no cap)."""
     seconds, cpu = [], []
     while len(seconds) < runs and not (seconds and seconds[0] > single_above):
         solver = vtkVectorRadiositySolve()
@@ -64,6 +109,10 @@ def run(method, knob, value, hierarchy_output, threads, runs, single_above):
         solver.SetMethod(METHODS[method])
         getattr(solver, "Set" + knob)(value)
         solver.SetNumberOfThreads(threads)
+        if method == "Progressive":
+            solver.SetMaximumShots(maximum_shots)
+        else:
+            solver.SetTimeLimit(time_limit)
         start, start_cpu = time.monotonic(), time.process_time()
         solver.Update()
         seconds.append(time.monotonic() - start)
@@ -71,18 +120,24 @@ def run(method, knob, value, hierarchy_output, threads, runs, single_above):
     return statistics.median(seconds), statistics.median(cpu), len(seconds), solver.GetOutput()
 
 
-def fastest_table(rows, targets):
-    """Markdown: per target L1, the fastest setting of each method that reaches it."""
-    lines = ["| L1 at most (emitters left out) | " + " | ".join(METHODS) + " |",
-             "| --- |" + " --- |" * len(METHODS)]
+METRIC_NAMES = {"l1": "L1", "l2": "L2", "region_l1": "region L1", "region_l2": "region L2"}
+
+
+def fastest_table(rows, targets, metric="l1"):
+    """Markdown: per target error (`metric`, a CSV column), the fastest setting of each method
+    that reaches it."""
+    methods = [m for m in KNOBS if any(r["method"] == m for r in rows)]
+    other = "l2" if metric == "l1" else "region_l2" if metric == "region_l1" else "l1"
+    lines = [f"| {METRIC_NAMES[metric]} at most (emitters left out) | " + " | ".join(methods) + " |",
+             "| --- |" + " --- |" * len(methods)]
     for target in targets:
         cells = []
-        for method in METHODS:
-            reached = [r for r in rows if r["method"] == method and r["l1"] <= target]
+        for method in methods:
+            reached = [r for r in rows if r["method"] == method and r.get(metric) is not None and r[metric] <= target]
             if reached:
                 best = min(reached, key=lambda r: r["seconds"])
-                cells.append(f"{best['knob']} {best['value']:g}: {best['seconds']:.2f} s (L1 {best['l1']:.4f}, "
-                             f"L2 {best['l2']:.4f})")
+                cells.append(f"{best['knob']} {best['value']:g}: {best['seconds']:.2f} s ({METRIC_NAMES[metric]} "
+                             f"{best[metric]:.4f}, {METRIC_NAMES[other]} {best[other]:.4f})")
             else:
                 cells.append("not reached in the sweep")
         lines.append(f"| {target:g} | " + " | ".join(cells) + " |")
@@ -95,9 +150,14 @@ def chart(rows, reference_row, path, title):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    figure, axes = plt.subplots(1, 2, figsize=(12, 5))
-    styles = {"FaceCluster": ("tab:blue", "o"), "Progressive": ("tab:orange", "s")}
-    for axis, error, label in ((axes[0], "l1", "relative L1"), (axes[1], "l2", "relative L2")):
+    panels = [("l1", "relative L1 per face"), ("l2", "relative L2 per face")]
+    if reference_row.get("region_l1") is not None:
+        grid = int(reference_row["grid"])
+        panels += [("region_l1", f"relative L1 of region means ({grid}^3 grid x 6 directions)"),
+                   ("region_l2", f"relative L2 of region means ({grid}^3 grid x 6 directions)")]
+    figure, axes = plt.subplots(len(panels) // 2, 2, figsize=(12, 5 * (len(panels) // 2)), squeeze=False)
+    styles = {"FaceCluster": ("tab:blue", "o"), "VolumeCluster": ("tab:green", "^"), "Progressive": ("tab:orange", "s")}
+    for axis, (error, label) in zip(axes.flat, panels):
         for method, (colour, marker) in styles.items():
             points = [r for r in rows if r["method"] == method]  # in the sweep's order
             if not points:
@@ -114,7 +174,7 @@ def chart(rows, reference_row, path, title):
         times = [r["seconds"] for r in rows]
         axis.set_xlim(min(times) / 1.5, max(times) * 2.5)  # room for the labels
         axis.set_xlabel("solve wall time, s (median of 3 runs; 1 run where one takes over 30 s)")
-        axis.set_ylabel(f"{label} of radiosity, emitters left out")
+        axis.set_ylabel(f"{label}, emitters left out", fontsize=9)
         axis.grid(True, which="both", alpha=0.3)
         axis.legend(fontsize=8, loc="lower left")
     figure.suptitle(title)
@@ -124,45 +184,74 @@ def chart(rows, reference_row, path, title):
     plt.close(figure)
 
 
-def redraw(args):
-    with open(os.path.join(args.out, "error-against-time.csv"), newline="") as f:
-        rows = [{k: (v if k in ("scene", "method", "knob") else float(v) if v not in ("", "None") else None)
-                 for k, v in row.items()} for row in csv.DictReader(f)]
-    draw(rows, args.out)
-    print(fastest_table(rows, numbers(args.targets)))
-    return 0
+def csv_path(out, scene):
+    return os.path.join(out, f"error-against-time-{scene}.csv")
 
 
-def draw(rows, out):
-    picture = os.path.join(out, "images", "error_against_time.png")
-    chart(rows, rows[0], picture, f"Cornell box, {int(rows[0]['faces'])} faces: error against a Monte Carlo "
-          f"reference ({int(rows[0]['reference_paths'])} paths per face) and solve time")
+def read_rows(out, scene):
+    """The rows of the scene's CSV, numbers as floats and empty cells as None; [] without one."""
+    if not os.path.isfile(csv_path(out, scene)):
+        return []
+    with open(csv_path(out, scene), newline="") as f:
+        return [{k: (v if k in ("scene", "method", "knob", "description") else float(v) if v not in ("", "None")
+                     else None) for k, v in row.items()} for row in csv.DictReader(f)]
+
+
+def draw(rows, out, scene):
+    picture = os.path.join(out, "images", f"error_against_time_{scene}.png")
+    first = rows[0]
+    description = first.get("description") or f"Cornell box, {int(first['faces']):,} faces"  # CSVs before scenes
+    chart(rows, first, picture, f"{description}: error against a Monte Carlo reference "
+          f"({int(first['reference_paths'])} paths per face) and solve time")
     return picture
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--epsilons", default="1e-2,3e-3,1e-3,3e-4,1e-4,3e-5,1e-5,3e-6",
-                        help="FaceCluster's Epsilon sweep")
-    parser.add_argument("--tolerances", default="5e-1,3e-1,1e-1,3e-2,1e-2",
-                        help="Progressive's ProgressiveTolerance sweep")
-    parser.add_argument("--paths", type=int, default=4096, help="reference paths per face")
-    parser.add_argument("--seed", type=int, default=1999, help="the reference's seed")
-    parser.add_argument("--runs", type=int, default=3, help="timed runs per setting (the median counts)")
-    parser.add_argument("--single-run-above", type=float, default=30.0,
-                        help="settings whose first run takes longer are run once")
-    parser.add_argument("--threads", type=int, default=0)
-    parser.add_argument("--targets", default="0.2,0.1,0.05,0.03", help="L1 errors for the table")
-    parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
-    parser.add_argument("--cache", default="error-against-time-cache", help="where the reference is kept")
-    parser.add_argument("--redraw", action="store_true",
-                        help="only draw the chart and print the table again from --out's CSV")
-    args = parser.parse_args()
-    if args.redraw:
-        return redraw(args)
+def redraw(args):
+    for scene in args.scenes:
+        rows = read_rows(args.out, scene)
+        if not rows:
+            print(f"error: no {csv_path(args.out, scene)} to redraw")
+            return 1
+        draw(rows, args.out, scene)
+        print(f"{scene}:\n" + fastest_table(rows, SWEEPS[scene].targets, SWEEPS[scene].table_metric))
+    return 0
 
-    mesh = files.read_mesh(os.path.join(SOURCE, "Data", "cornell_box.vtp"))
-    reference = cached_reference(mesh, args.paths, args.seed, args.threads, args.cache)
+
+def reference_picture(scene_data, reference, cache, name):
+    """The reference's picture from the scene's camera (exposure from the reference) and that
+    exposure; also written to `cache` to look at."""
+    from fcr import rendering
+
+    exposure = rendering.radiosity_exposure(reference)
+    image = rendering.window_image(rendering.radiosity_scene(reference, scene_data.camera, exposure=exposure))
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+
+    writer = vtkPNGWriter()
+    writer.SetFileName(os.path.join(cache, f"{name}_reference.png"))
+    writer.SetInputData(image)
+    writer.Write()
+    return image, exposure
+
+
+def picture_errors(output, scene_data, exposure, reference_image):
+    from fcr import rendering
+
+    image = rendering.window_image(rendering.radiosity_scene(output, scene_data.camera, exposure=exposure))
+    return metrics.image_errors(image, reference_image)
+
+
+def measure_scene(scene, args):
+    """Runs the sweeps of args.methods on `scene`, returns the rows (all methods of the CSV)."""
+    sweep = SWEEPS[scene]
+    scene_data = sweep.make(**args.scene_options.get(scene, {}))
+    mesh = scene_data.mesh
+    paths = args.paths or sweep.paths
+    print(f"{scene}: {scene_data.description}", flush=True)
+    reference = cached_reference(scene, mesh, paths, args.seed, args.threads, args.cache)
+    regions = metrics.grid_regions(reference, sweep.grid)
+    print(f"regions: {len(set(regions.tolist()))} ({sweep.grid}^3 grid x 6 directions, "
+          f"{mesh.GetNumberOfCells() / len(set(regions.tolist())):.0f} faces each on average)")
+    images = reference_picture(scene_data, reference, args.cache, scene) if args.images else None
     hierarchy = vtkFaceClusterHierarchy()
     hierarchy.SetInputData(mesh)
     start = time.monotonic()
@@ -170,42 +259,101 @@ def main():
     hierarchy_seconds = time.monotonic() - start
     print(f"hierarchy: {hierarchy_seconds:.2f} s (FaceCluster's one-off preparation, not in its solve time)")
 
-    rows = []
-    sweeps = [("FaceCluster", "Epsilon", numbers(args.epsilons)),
-              ("Progressive", "ProgressiveTolerance", numbers(args.tolerances))]
-    for method, knob, values in sweeps:
+    rows = [r for r in read_rows(args.out, scene) if r["method"] not in args.methods and r["method"] in KNOBS]
+    measured = 0
+    for method in args.methods:
+        if method not in METHODS:
+            print(f"{method}: not in this build of vtkVectorRadiositySolve, skipped", flush=True)
+            continue
+        knob = KNOBS[method]
+        values = args.values.get(method) or sweep.values[method]
         for value in values:
             seconds, cpu, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
-                                        args.single_run_above)
+                                             args.single_run_above, sweep.maximum_shots, args.time_limit)
             e = metrics.radiosity_errors(output, reference, exclude_emitters="Emission")
-            row = dict(scene="cornell_box", faces=mesh.GetNumberOfCells(), method=method, knob=knob, value=value,
-                       seconds=seconds, cpu_seconds=cpu, runs=runs, l1=e.l1, l2=e.l2, noise_l1=e.reference_noise_l1,
-                       noise_l2=e.reference_noise_l2, rays=statistic(output, "RaysCast"),
-                       energy_residual=statistic(output, "EnergyResidual"),
+            g = metrics.radiosity_errors(output, reference, exclude_emitters="Emission", regions=regions)
+            picture = picture_errors(output, scene_data, images[1], images[0]) if images else None
+            row = dict(scene=scene, description=scene_data.description, faces=mesh.GetNumberOfCells(), method=method,
+                       knob=knob, value=value, seconds=seconds, cpu_seconds=cpu, runs=runs, l1=e.l1, l2=e.l2,
+                       noise_l1=e.reference_noise_l1, noise_l2=e.reference_noise_l2, grid=sweep.grid,
+                       region_l1=g.l1, region_l2=g.l2, noise_region_l1=g.reference_noise_l1,
+                       noise_region_l2=g.reference_noise_l2,
+                       image_rmse=picture.rmse if picture else None, image_psnr=picture.psnr if picture else None,
+                       rays=statistic(output, "RaysCast"), energy_residual=statistic(output, "EnergyResidual"),
                        leaves=statistic(output, "LeafElements"), links=statistic(output, "Links"),
                        shots=statistic(output, "Shots"), unshot_fraction=statistic(output, "UnshotFraction"),
+                       budget_reached=statistic(output, "BudgetReached"),
                        hierarchy_seconds=hierarchy_seconds if method == "FaceCluster" else 0.0,
-                       reference_paths=args.paths)
+                       reference_paths=paths)
             rows.append(row)
+            measured += 1
+            shown = f", picture RMSE {picture.rmse:.2f} PSNR {picture.psnr:.2f} dB" if picture else ""
             print(f"{method} {knob} {value:g}: {seconds:.3f} s (CPU {cpu:.3f} s), L1 {e.l1:.4f}, L2 {e.l2:.4f} "
-                  f"(reference noise {e.reference_noise_l1:.4f}, {e.reference_noise_l2:.4f})", flush=True)
+                  f"(reference noise {e.reference_noise_l1:.4f}, {e.reference_noise_l2:.4f}); regions L1 {g.l1:.4f}, "
+                  f"L2 {g.l2:.4f} (noise {g.reference_noise_l1:.4f}, {g.reference_noise_l2:.4f}){shown}", flush=True)
+    rows.sort(key=lambda r: list(KNOBS).index(r["method"]))  # stable: each sweep keeps its order
+    return rows, measured
 
-    os.makedirs(args.out, exist_ok=True)
-    table = os.path.join(args.out, "error-against-time.csv")
-    with open(table, "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=list(rows[0]))
-        writer.writeheader()
-        writer.writerows(rows)
-    picture = draw(rows, args.out)
-    print(f"-> {table}, {picture}\n")
-    print(fastest_table(rows, numbers(args.targets)))
 
-    # What the smoke run checks: every setting measured, errors finite and below 100%.
-    bad = [r for r in rows if not (0.0 <= r["l1"] < 1.0 and 0.0 <= r["l2"] < 1.0 and r["seconds"] > 0.0)]
-    if bad or len(rows) != sum(len(values) for _, _, values in sweeps):
-        print(f"error: {len(bad)} settings measured no finite error below 1 (or settings are missing)")
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--scenes", default="cornell_box", help=f"comma-separated, of {', '.join(SWEEPS)}")
+    parser.add_argument("--methods", default=",".join(KNOBS), help="comma-separated, of " + ", ".join(KNOBS))
+    parser.add_argument("--epsilons", help="FaceCluster's Epsilon sweep (default: the scene's)")
+    parser.add_argument("--volume-epsilons", help="VolumeCluster's Epsilon sweep (default: the scene's)")
+    parser.add_argument("--tolerances", help="Progressive's ProgressiveTolerance sweep (default: the scene's)")
+    parser.add_argument("--paths", type=int, help="reference paths per face (default: the scene's)")
+    parser.add_argument("--seed", type=int, default=1999, help="the reference's seed")
+    parser.add_argument("--runs", type=int, default=3, help="timed runs per setting (the median counts)")
+    parser.add_argument("--single-run-above", type=float, default=30.0,
+                        help="settings whose first run takes longer are run once")
+    parser.add_argument("--time-limit", type=float, default=600.0,
+                        help="TimeLimit of FaceCluster and VolumeCluster runs, seconds (0: none)")
+    parser.add_argument("--threads", type=int, default=0)
+    parser.add_argument("--bunny-subdivisions", type=int, default=2,
+                        help="bunny_box: Loop subdivisions of the bunny (the box gets one fewer)")
+    parser.add_argument("--museum-faces", type=int, default=10000, help="museum: about how many faces")
+    parser.add_argument("--images", action="store_true",
+                        help="also the RMSE and PSNR of each result's picture (needs an X server)")
+    parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
+    parser.add_argument("--cache", default="error-against-time-cache", help="where the references are kept")
+    parser.add_argument("--redraw", action="store_true",
+                        help="only draw the charts and print the tables again from --out's CSVs")
+    args = parser.parse_args()
+    args.scenes = [s for s in args.scenes.split(",") if s]
+    args.methods = [m for m in args.methods.split(",") if m]
+    unknown = [s for s in args.scenes if s not in SWEEPS] + [m for m in args.methods if m not in KNOBS]
+    if unknown:
+        print(f"error: unknown scenes or methods: {', '.join(unknown)}")
         return 1
-    return 0
+    if args.redraw:
+        return redraw(args)
+    args.values = {"FaceCluster": numbers(args.epsilons or ""), "VolumeCluster": numbers(args.volume_epsilons or ""),
+                   "Progressive": numbers(args.tolerances or "")}
+    args.scene_options = {"bunny_box": {"subdivisions": args.bunny_subdivisions},
+                          "museum": {"faces": args.museum_faces}}
+    os.makedirs(args.cache, exist_ok=True)
+    os.makedirs(args.out, exist_ok=True)
+    failed = 0
+    for scene in args.scenes:
+        rows, measured = measure_scene(scene, args)
+        if not rows:
+            continue
+        with open(csv_path(args.out, scene), "w", newline="") as f:
+            writer = csv.DictWriter(f, fieldnames=list(max(rows, key=len)))
+            writer.writeheader()
+            writer.writerows(rows)
+        picture = draw(rows, args.out, scene)
+        print(f"-> {csv_path(args.out, scene)}, {picture}\n")
+        print(fastest_table(rows, SWEEPS[scene].targets, SWEEPS[scene].table_metric) + "\n")
+        # What the smoke run checks: every setting measured, errors finite and below 100%.
+        bad = [r for r in rows if not (0.0 <= r["l1"] < 1.0 and 0.0 <= r["l2"] < 1.0 and r["seconds"] > 0.0)]
+        expected = sum(len(args.values.get(m) or SWEEPS[scene].values[m]) for m in args.methods if m in METHODS)
+        if bad or measured != expected:
+            print(f"error: {scene}: {len(bad)} settings measured no finite error below 1, or "
+                  f"{measured} of {expected} settings measured")
+            failed += 1
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":

@@ -84,6 +84,35 @@ class RadiosityErrors(unittest.TestCase):
         self.assertAlmostEqual(walls.l1, 0.1)
         self.assertAlmostEqual(walls.l2, math.sqrt(0.09 / 3))
 
+    def test_region_means(self):
+        # Both faces face +z. One grid cell: one region, whose means are (1 * 1.3 + 2 * 1) / 3 = 1.1
+        # against 1 in channel 0: L1 = 0.1 / 3, L2 = 0.1 / sqrt(3).
+        reference = two_triangles([(1, 1, 1), (1, 1, 1)])
+        add(reference, "RadiosityStandardError", [(0.03, 0.03, 0.03), (0.0, 0.0, 0.0)])
+        result = two_triangles([(1.3, 1, 1), (1, 1, 1)])
+        one = metrics.grid_regions(reference, cells=1)
+        self.assertEqual(len(set(one.tolist())), 1)
+        e = metrics.radiosity_errors(result, reference, regions=one)
+        self.assertAlmostEqual(e.l1, 0.1 / 3.0)
+        self.assertAlmostEqual(e.l2, 0.1 / math.sqrt(3.0))
+        # The region mean's standard error is 1 * 0.03 / 3 = 0.01 in each channel.
+        self.assertAlmostEqual(e.reference_noise_l1, math.sqrt(2.0 / math.pi) * 0.01)
+        self.assertAlmostEqual(e.reference_noise_l2, 0.01)
+        # Cubes of 1.5 (bounds 3 x 2): the centroids (1/3, 2/3) and (7/3, 4/3) fall apart, as faces.
+        two = metrics.grid_regions(reference, cells=2)
+        self.assertEqual(len(set(two.tolist())), 2)
+        self.assertAlmostEqual(metrics.radiosity_errors(result, reference, regions=two).l1,
+                               metrics.radiosity_errors(result, reference).l1)
+        # A face turned over gets a region of its own even in the same cube.
+        flipped = two_triangles([(1, 1, 1), (1, 1, 1)])
+        turned = vtkCellArray()
+        turned.InsertNextCell(3, [0, 1, 2])
+        turned.InsertNextCell(3, [1, 4, 3])
+        flipped.SetPolys(turned)
+        self.assertEqual(len(set(metrics.grid_regions(flipped, cells=1).tolist())), 2)
+        with self.assertRaises(metrics.MetricsError):
+            metrics.radiosity_errors(result, reference, regions=one[:1])
+
     def test_mismatches_are_refused(self):
         reference = two_triangles([(1, 1, 1), (1, 1, 1)])
         with self.assertRaisesRegex(metrics.MetricsError, "2 faces and the reference 8"):

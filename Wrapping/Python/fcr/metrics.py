@@ -9,7 +9,10 @@ Per face, area weighted and relative, summed over the three colour channels c:
     L1 = sum_f A_f sum_c |B_fc - R_fc| / sum_f A_f sum_c |R_fc|
     L2 = sqrt(sum_f A_f sum_c (B_fc - R_fc)^2) / sqrt(sum_f A_f sum_c R_fc^2)
 
-with B the result and R the reference on the same mesh (same faces in the same order). When
+with B the result and R the reference on the same mesh (same faces in the same order). With
+``regions`` (a region id per face, e.g. from ``grid_regions``) the same sums run over regions
+instead, each region's B and R its faces' area-weighted means: a Monte Carlo reference's noise
+averages out over a region's faces where it would swamp a per-face comparison. When
 the reference carries ``RadiosityStandardError`` (a Monte Carlo reference), its own noise on
 these metrics is reported too: a result equal to the true radiosity would still measure about
 that much, so an error is only meaningful well above it.
@@ -57,13 +60,54 @@ def _face_values(mesh, name, role):
     return values
 
 
+def grid_regions(mesh, cells=8):
+    """A region id per face of ``mesh``: the cube of a fixed grid (``cells`` cubes along the
+    longest side of the mesh's bounds) that holds the face's centroid, and which of the six axis
+    directions its normal is nearest to, so that a region averages nearby faces facing the same
+    way (the floor and the wall of a corner stay apart). Same mesh, same regions."""
+    from vtkmodules.vtkFiltersCore import vtkCellCenters, vtkPolyDataNormals
+
+    if cells < 1:
+        raise MetricsError(f"a grid needs at least 1 cell along its longest side, not {cells}")
+    centres = vtkCellCenters()
+    centres.SetInputData(mesh)
+    centres.VertexCellsOff()
+    centres.Update()
+    normals = vtkPolyDataNormals()
+    for switch in ("ComputePointNormals", "Splitting", "Consistency", "AutoOrientNormals"):
+        getattr(normals, switch + "Off")()
+    normals.ComputeCellNormalsOn()
+    normals.SetInputData(mesh)
+    normals.Update()
+    if normals.GetOutput().GetNumberOfCells() != mesh.GetNumberOfCells():
+        raise MetricsError("grid regions need a mesh of polygons only")
+    points = vtk_to_numpy(centres.GetOutput().GetPoints().GetData()).astype(numpy.float64)
+    n = vtk_to_numpy(normals.GetOutput().GetCellData().GetNormals()).astype(numpy.float64)
+    low = numpy.array(mesh.GetBounds()[0::2])
+    size = max(float((numpy.array(mesh.GetBounds()[1::2]) - low).max()), 1e-300) / cells
+    index = numpy.clip(((points - low) / size).astype(numpy.int64), 0, cells - 1)
+    axis = numpy.abs(n).argmax(axis=1)
+    direction = 2 * axis + (n[numpy.arange(len(n)), axis] < 0.0)
+    return ((index[:, 0] * cells + index[:, 1]) * cells + index[:, 2]) * 6 + direction
+
+
+def _region_means(values, weights, regions):
+    """Per region, the ``weights``-weighted mean of each column of ``values``, and the weights' sum."""
+    _, inverse = numpy.unique(regions, return_inverse=True)
+    totals = numpy.stack([numpy.bincount(inverse, weights[:, 0] * values[:, c]) for c in range(values.shape[1])], 1)
+    weight = numpy.bincount(inverse, weights[:, 0])[:, None]
+    return totals / numpy.maximum(weight, 1e-300), weight, inverse
+
+
 def radiosity_errors(result, reference, array="Radiosity", reference_array=None,
-                     standard_error_array=STANDARD_ERROR_ARRAY, exclude_emitters=None):
+                     standard_error_array=STANDARD_ERROR_ARRAY, exclude_emitters=None, regions=None):
     """Area-weighted relative L1 and L2 of the cell array ``array`` of ``result`` against
     ``reference_array`` (default: the same name) of ``reference``, both vtkPolyData of one mesh.
     ``exclude_emitters``: the name of the reference's emission cell array, to leave out the
     faces that emit (whose radiosity is mostly their own emission, known exactly to every
-    method, and which dominate L2). Raises MetricsError when the meshes or arrays do not match."""
+    method, and which dominate L2). ``regions``: an integer region id per face (``grid_regions``)
+    to compare region means instead of faces. Raises MetricsError when the meshes or arrays do
+    not match."""
     reference_array = reference_array or array
     faces = result.GetNumberOfCells()
     if faces != reference.GetNumberOfCells():
@@ -84,6 +128,22 @@ def radiosity_errors(result, reference, array="Radiosity", reference_array=None,
     if exclude_emitters:
         emission = _face_values(reference, exclude_emitters, "reference")
         weights[(emission > 0.0).any(axis=1)] = 0.0
+    errors = reference.GetCellData().GetArray(standard_error_array)
+    sigma = None
+    if errors is not None and errors.GetNumberOfTuples() == faces and errors.GetNumberOfComponents() == 3:
+        sigma = vtk_to_numpy(errors).astype(numpy.float64).reshape(faces, 3)
+    if regions is not None:
+        regions = numpy.asarray(regions)
+        if regions.shape != (faces,):
+            raise MetricsError(f"{regions.size} region ids for {faces} faces: give one per face")
+        face_weights = weights
+        b, _, _ = _region_means(b, face_weights, regions)
+        r, weights, inverse = _region_means(r, face_weights, regions)
+        if sigma is not None:
+            # A region mean's standard error: sqrt(sum w^2 sigma^2) / sum w over its faces.
+            spread = numpy.stack([numpy.bincount(inverse, (face_weights[:, 0] * sigma[:, c]) ** 2)
+                                  for c in range(3)], 1)
+            sigma = numpy.sqrt(spread) / numpy.maximum(weights, 1e-300)
     l1_norm = float((weights * numpy.abs(r)).sum())
     l2_norm = math.sqrt(float((weights * r * r).sum()))
     if l1_norm == 0.0:
@@ -92,9 +152,7 @@ def radiosity_errors(result, reference, array="Radiosity", reference_array=None,
     l1 = float((weights * numpy.abs(difference)).sum()) / l1_norm
     l2 = math.sqrt(float((weights * difference * difference).sum())) / l2_norm
     noise_l1 = noise_l2 = None
-    errors = reference.GetCellData().GetArray(standard_error_array)
-    if errors is not None and errors.GetNumberOfTuples() == faces and errors.GetNumberOfComponents() == 3:
-        sigma = vtk_to_numpy(errors).astype(numpy.float64).reshape(faces, 3)
+    if sigma is not None:
         # Expected |N(0, sigma)| is sigma sqrt(2 / pi); expected N(0, sigma)^2 is sigma^2.
         noise_l1 = math.sqrt(2.0 / math.pi) * float((weights * sigma).sum()) / l1_norm
         noise_l2 = math.sqrt(float((weights * sigma * sigma).sum())) / l2_norm
