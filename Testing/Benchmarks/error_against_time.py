@@ -58,10 +58,10 @@ SWEEPS = {
                           "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                          4096, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
     "bunny_box": Sweep(benchmark_scenes.bunny_box,
-                       {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
+                       {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                         "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
-                        "Progressive": (5e-1, 4e-1, 3e-1)},
-                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=2000),
+                        "Progressive": (5e-1, 4.5e-1, 4e-1)},
+                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=3000),
     "museum": Sweep(benchmark_scenes.museum,
                     {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
                      "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
@@ -155,6 +155,9 @@ def chart(rows, reference_row, path, title):
         grid = int(reference_row["grid"])
         panels += [("region_l1", f"relative L1 of region means ({grid}^3 grid x 6 directions)"),
                    ("region_l2", f"relative L2 of region means ({grid}^3 grid x 6 directions)")]
+    if reference_row.get("image_rmse") is not None:
+        panels += [("image_rmse", "RMSE of the picture against the reference's, of 255"),
+                   ("image_psnr", "PSNR of the picture against the reference's, dB")]
     figure, axes = plt.subplots(len(panels) // 2, 2, figsize=(12, 5 * (len(panels) // 2)), squeeze=False)
     styles = {"FaceCluster": ("tab:blue", "o"), "VolumeCluster": ("tab:green", "^"), "Progressive": ("tab:orange", "s")}
     for axis, (error, label) in zip(axes.flat, panels):
@@ -167,18 +170,19 @@ def chart(rows, reference_row, path, title):
             for r in points:
                 axis.annotate(f"{r['value']:g}", (r["seconds"], r[error]), textcoords="offset points",
                               xytext=(4, 4), fontsize=7, color=colour)
-        noise = reference_row["noise_" + error]
-        axis.axhline(noise, color="grey", linestyle="--", label="the reference's own noise")
+        if reference_row.get("noise_" + error) is not None:
+            axis.axhline(reference_row["noise_" + error], color="grey", linestyle="--",
+                         label="the reference's own noise")
         axis.set_xscale("log")
-        axis.set_yscale("log")
+        axis.set_yscale("linear" if error == "image_psnr" else "log")
         times = [r["seconds"] for r in rows]
         axis.set_xlim(min(times) / 1.5, max(times) * 2.5)  # room for the labels
         axis.set_xlabel("solve wall time, s (median of 3 runs; 1 run where one takes over 30 s)")
-        axis.set_ylabel(f"{label}, emitters left out", fontsize=9)
+        axis.set_ylabel(label if error.startswith("image") else f"{label}, emitters left out", fontsize=9)
         axis.grid(True, which="both", alpha=0.3)
-        axis.legend(fontsize=8, loc="lower left")
+        axis.legend(fontsize=8, loc="best" if error.startswith("image") else "lower left")
     figure.suptitle(title)
-    figure.tight_layout()
+    figure.tight_layout(rect=(0, 0, 1, 0.98))
     os.makedirs(os.path.dirname(path), exist_ok=True)
     figure.savefig(path, dpi=100)
     plt.close(figure)
