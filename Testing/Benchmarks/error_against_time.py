@@ -12,10 +12,10 @@ face; cached in --cache, since it takes minutes): the area-weighted relative L1 
 radiosity with the emitters left out (fcr.metrics.radiosity_errors), per face and over the regions
 of a fixed grid (fcr.metrics.grid_regions), and with --images the RMSE and PSNR of a picture from
 the scene's camera against the reference's picture. Writes error-against-time-SCENE.csv to --out
-and error_against_time_SCENE.png to --out/images (rows of the methods run replace those rows of
-an existing CSV, so methods can be run one at a time), and prints per scene the table of the
-fastest setting of each method that reaches each error in the scene's targets
-(Documentation/methods.md quotes runs). PYTHONPATH=build/python; matplotlib
+and error_against_time_SCENE.png to --out/images (the settings run replace the rows of the same
+method and value in an existing CSV, so methods and settings can be added one at a time), and
+prints per scene the table of the fastest setting of each method that reaches each error in the
+scene's targets (Documentation/methods.md quotes runs). PYTHONPATH=build/python; matplotlib
 (python3-matplotlib) draws the charts; --images needs an X server (xvfb-run -a).
 """
 import argparse
@@ -63,9 +63,9 @@ SWEEPS = {
                         "Progressive": (5e-1, 4.5e-1, 4e-1)},
                        512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=3000),
     "museum": Sweep(benchmark_scenes.museum,
-                    {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
+                    {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                      "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
-                     "Progressive": (5e-1, 3e-1, 1e-1, 3e-2)},
+                     "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                     2048, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
 }
 
@@ -127,19 +127,27 @@ def fastest_table(rows, targets, metric="l1"):
     """Markdown: per target error (`metric`, a CSV column), the fastest setting of each method
     that reaches it."""
     methods = [m for m in KNOBS if any(r["method"] == m for r in rows)]
+    others = [m for m in methods if m != "FaceCluster"] if "FaceCluster" in methods else []
     other = "l2" if metric == "l1" else "region_l2" if metric == "region_l1" else "l1"
-    lines = [f"| {METRIC_NAMES[metric]} at most (emitters left out) | " + " | ".join(methods) + " |",
-             "| --- |" + " --- |" * len(methods)]
+    lines = [f"| {METRIC_NAMES[metric]} at most (emitters left out) | " + " | ".join(methods) + " | "
+             + " | ".join(f"FaceCluster faster than {m} by" for m in others) + " |",
+             "| --- |" + " --- |" * (len(methods) + len(others))]
     for target in targets:
-        cells = []
+        cells, best = [], {}
         for method in methods:
             reached = [r for r in rows if r["method"] == method and r.get(metric) is not None and r[metric] <= target]
             if reached:
-                best = min(reached, key=lambda r: r["seconds"])
-                cells.append(f"{best['knob']} {best['value']:g}: {best['seconds']:.2f} s ({METRIC_NAMES[metric]} "
-                             f"{best[metric]:.4f}, {METRIC_NAMES[other]} {best[other]:.4f})")
+                best[method] = min(reached, key=lambda r: r["seconds"])
+                b = best[method]
+                cells.append(f"{b['knob']} {b['value']:g}: {b['seconds']:.2f} s ({METRIC_NAMES[metric]} "
+                             f"{b[metric]:.4f}, {METRIC_NAMES[other]} {b[other]:.4f})")
             else:
                 cells.append("not reached in the sweep")
+        for method in others:
+            if "FaceCluster" in best and method in best:
+                cells.append(f"{best[method]['seconds'] / best['FaceCluster']['seconds']:.3g}x")
+            else:
+                cells.append("-" if "FaceCluster" in best else "FaceCluster not there")
         lines.append(f"| {target:g} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -263,14 +271,15 @@ def measure_scene(scene, args):
     hierarchy_seconds = time.monotonic() - start
     print(f"hierarchy: {hierarchy_seconds:.2f} s (FaceCluster's one-off preparation, not in its solve time)")
 
-    rows = [r for r in read_rows(args.out, scene) if r["method"] not in args.methods and r["method"] in KNOBS]
+    sweeps = {m: args.values.get(m) or sweep.values[m] for m in args.methods}
+    rows = [r for r in read_rows(args.out, scene) if r["method"] in KNOBS and r["value"] not in sweeps.get(r["method"], ())]
     measured = 0
     for method in args.methods:
         if method not in METHODS:
             print(f"{method}: not in this build of vtkVectorRadiositySolve, skipped", flush=True)
             continue
         knob = KNOBS[method]
-        values = args.values.get(method) or sweep.values[method]
+        values = sweeps[method]
         for value in values:
             seconds, cpu, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
                                              args.single_run_above, sweep.maximum_shots, args.time_limit)
@@ -295,7 +304,7 @@ def measure_scene(scene, args):
             print(f"{method} {knob} {value:g}: {seconds:.3f} s (CPU {cpu:.3f} s), L1 {e.l1:.4f}, L2 {e.l2:.4f} "
                   f"(reference noise {e.reference_noise_l1:.4f}, {e.reference_noise_l2:.4f}); regions L1 {g.l1:.4f}, "
                   f"L2 {g.l2:.4f} (noise {g.reference_noise_l1:.4f}, {g.reference_noise_l2:.4f}){shown}", flush=True)
-    rows.sort(key=lambda r: list(KNOBS).index(r["method"]))  # stable: each sweep keeps its order
+    rows.sort(key=lambda r: (list(KNOBS).index(r["method"]), -r["value"]))  # each sweep from coarse to fine
     return rows, measured
 
 
