@@ -54,17 +54,17 @@ class Sweep(NamedTuple):
 SWEEPS = {
     "cornell_box": Sweep(benchmark_scenes.cornell_box,
                          {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                          "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                          "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
                           "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                          4096, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
     "bunny_box": Sweep(benchmark_scenes.bunny_box,
                        {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                        "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
-                        "Progressive": (5e-1, 4.5e-1, 4e-1)},
-                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=3000),
+                        "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                        "Progressive": (5e-1, 4.5e-1, 4e-1, 3.5e-1, 3e-1)},
+                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=6000),
     "museum": Sweep(benchmark_scenes.museum,
                     {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                     "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                     "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                      "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                     2048, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
 }
@@ -145,7 +145,8 @@ def fastest_table(rows, targets, metric="l1"):
                 cells.append("not reached in the sweep")
         for method in others:
             if "FaceCluster" in best and method in best:
-                cells.append(f"{best[method]['seconds'] / best['FaceCluster']['seconds']:.3g}x")
+                ratio = best[method]["seconds"] / best["FaceCluster"]["seconds"]
+                cells.append(f"{ratio:.0f}x" if ratio >= 100 else f"{ratio:.3g}x")
             else:
                 cells.append("-" if "FaceCluster" in best else "FaceCluster not there")
         lines.append(f"| {target:g} | " + " | ".join(cells) + " |")
@@ -170,7 +171,7 @@ def chart(rows, reference_row, path, title):
     styles = {"FaceCluster": ("tab:blue", "o"), "VolumeCluster": ("tab:green", "^"), "Progressive": ("tab:orange", "s")}
     for axis, (error, label) in zip(axes.flat, panels):
         for method, (colour, marker) in styles.items():
-            points = [r for r in rows if r["method"] == method]  # in the sweep's order
+            points = [r for r in rows if r["method"] == method and r.get(error) is not None]  # in the sweep's order
             if not points:
                 continue
             axis.plot([r["seconds"] for r in points], [r[error] for r in points], marker=marker, color=colour,
