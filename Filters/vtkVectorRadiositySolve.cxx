@@ -71,6 +71,9 @@ void AddStatistics(const fcr::RadiosityStatistics& s, int method, vtkFieldData* 
   AddStatistic<vtkTypeInt64Array>(fd, "SelfLinks", s.SelfLinks);
   AddStatistic<vtkTypeInt64Array>(fd, "RaysCast", s.RaysCast);
   AddStatistic<vtkTypeInt64Array>(fd, "FacePushes", s.FacePushes);
+  AddStatistic<vtkTypeInt64Array>(fd, "ClosedLeaves", s.ClosedLeaves);
+  AddStatistic<vtkDoubleArray>(fd, "SmallestFormFactorSum", s.SmallestFormFactorSum);
+  AddStatistic<vtkDoubleArray>(fd, "LargestFormFactorSum", s.LargestFormFactorSum);
   AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesTouched", s.HierarchyNodesTouched);
   AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesPresent", s.HierarchyNodesPresent);
   AddStatistic<vtkDoubleArray>(fd, "SetupSeconds", s.SetupSeconds);
@@ -293,6 +296,7 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->MaximumIterations = defaults.MaximumIterations;
   this->ConvergenceTolerance = defaults.ConvergenceTolerance;
   this->OccludedEpsilonFactor = defaults.OccludedEpsilonFactor;
+  this->FormFactorClosure = defaults.FormFactorClosure;
   this->TwoSided = defaults.TwoSided;
   this->TransferMode = static_cast<int>(defaults.Mode);
   this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
@@ -348,6 +352,7 @@ fcr::RadiositySettings vtkVectorRadiositySolve::Settings() const
   settings.MaximumIterations = this->MaximumIterations;
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
   settings.OccludedEpsilonFactor = this->OccludedEpsilonFactor;
+  settings.FormFactorClosure = this->FormFactorClosure;
   settings.TwoSided = this->TwoSided;
   settings.Mode = this->TransferMode == SCALAR ? fcr::TransferMode::Scalar : fcr::TransferMode::Vector;
   settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
@@ -565,6 +570,7 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OccludedEpsilonFactor: " << this->OccludedEpsilonFactor << "\n";
+  os << indent << "FormFactorClosure: " << (this->FormFactorClosure ? "On" : "Off") << "\n";
   os << indent << "TwoSided: " << (this->TwoSided ? "On" : "Off") << "\n";
   os << indent << "TransferMode: " << this->GetTransferModeAsString() << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -190,6 +190,18 @@ public:
 
   ///@{
   /**
+   * Form factor closure (default on): each leaf's form factors are brought to sum to 1 where
+   * probe rays find it enclosed by surfaces that send light, never above 1 elsewhere, the change
+   * shared among its links by their error bounds (Documentation/solver.md). Off only to measure
+   * what it corrects: energy balance in closed scenes and high reflectance suffer without it.
+   */
+  vtkSetMacro(FormFactorClosure, bool);
+  vtkGetMacro(FormFactorClosure, bool);
+  vtkBooleanMacro(FormFactorClosure, bool);
+  ///@}
+
+  ///@{
+  /**
    * When on, faces emit and reflect on both sides (each side its own elements, both with the
    * face's reflectance and emission), and the output also has RadiosityBack and
    * IrradianceBack. When off, faces act only on the side their normal (right-hand vertex
@@ -294,6 +306,7 @@ protected:
   int MaximumIterations;
   double ConvergenceTolerance;
   double OccludedEpsilonFactor;
+  bool FormFactorClosure;
   bool TwoSided;
   int TransferMode;
   int NumberOfThreads;

@@ -274,6 +274,15 @@
           finer elements than open transport.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="FormFactorClosure" command="SetFormFactorClosure" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Form factor closure: each leaf's form factors are brought to sum to 1 where probe rays find it
+          enclosed by surfaces that send light (never above 1 elsewhere), the change shared among its links
+          by their error bounds. Off only to see what it corrects: closed scenes then lose their energy
+          balance, and high reflectance comes out too bright.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
@@ -335,6 +344,7 @@
         <Property name="TransferMode"/>
         <Property name="MinimumAreaFraction"/>
         <Property name="OccludedEpsilonFactor"/>
+        <Property name="FormFactorClosure"/>
       </PropertyGroup>
       <PropertyGroup label="Iteration">
         <Property name="MaximumIterations"/>

@@ -22,7 +22,7 @@ from pipelines import solve, statistic, with_hierarchy
 STATISTICS = [
     "Method", "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
-    "SelfLinks", "RaysCast", "FacePushes", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
+    "SelfLinks", "RaysCast", "FacePushes", "ClosedLeaves", "SmallestFormFactorSum", "LargestFormFactorSum", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual",
 ]
@@ -116,6 +116,16 @@ class SolverPipeline(unittest.TestCase):
         self.assertEqual(statistic(self.out, "HierarchyNodesPresent"), 2 * self.sphere.GetNumberOfCells() - 1)
         self.assertGreater(statistic(self.out, "Links"), 0)
         self.assertGreater(statistic(self.out, "RaysCast"), 0)
+
+    def test_form_factor_closure_can_be_switched_off(self):
+        # The inward sphere is closed: the closure corrects its leaves; switched off it corrects none.
+        self.assertGreater(statistic(self.out, "ClosedLeaves"), 0)
+        self.assertLessEqual(statistic(self.out, "SmallestFormFactorSum"), statistic(self.out, "LargestFormFactorSum"))
+        self.assertTrue(self.solver.GetFormFactorClosure())
+        off, _ = solve(self.sphere, FormFactorClosure=False)
+        self.assertEqual(statistic(off.GetOutput(), "ClosedLeaves"), 0)
+        print(f"closed sphere energy residual: closure on {statistic(self.out, 'EnergyResidual'):.5f}, "
+              f"off {statistic(off.GetOutput(), 'EnergyResidual'):.5f}")
 
     def test_input_arrays_pass_through_unchanged(self):
         mesh = vtkPolyData()
