@@ -581,13 +581,6 @@
           so the same seed gives the same result bit for bit, and another seed an independent estimate.
         </Documentation>
       </IntVectorProperty>
-      <PropertyGroup label="Method">
-        <Property name="Method"/>
-        <Property name="ProgressiveTolerance"/>
-        <Property name="MaximumShots"/>
-        <Property name="ReceiverSamples"/>
-        <Property name="VisibilityRays"/>
-      </PropertyGroup>
       <PropertyGroup label="Materials">
         <Property name="ReflectanceArray"/>
         <Property name="EmissionArray"/>
