@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <vector>
 #include <stdexcept>
 
 namespace fcr::fixtures
@@ -207,6 +208,51 @@ inline void LightTheCeiling(LitMesh& scene, const Vector3& offset, Index begin, 
       scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
     }
   }
+}
+
+/// A closed room (n x n squares per side) with a box of side 0.3 `lift` above its floor ((n / 4)^2
+/// squares per side), rho 0.6, a lamp in the ceiling, all scaled by `scale`; the room's faces come
+/// first (`walls` of them).
+inline SolvedScene BoxInARoom(int n, Index& walls, double lift = 0.0, double scale = 1.0)
+{
+  TriangleMesh mesh = RoomAt(n, Vector3::Zero());
+  walls = mesh.FaceCount();
+  TriangleMesh box = Cube(std::max(1, n / 4));
+  for (Vector3& p : box.Points)
+  {
+    p = Vector3(0.3, 0.3, lift) + 0.3 * p;
+  }
+  Append(mesh, box, Vector3::Zero());
+  for (Vector3& p : mesh.Points)
+  {
+    p *= scale;
+  }
+  SolvedScene scene(std::move(mesh), Vector3::Constant(0.6));
+  for (Index f = 0; f < walls; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f) / scale;
+    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
+    {
+      scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
+    }
+  }
+  return scene;
+}
+
+/// The mean radiosity of each wall and box side of BoxInARoom, lamp faces left out.
+inline std::vector<double> Regions(const SolvedScene& scene, const LargeVector<Vector3>& radiosity, Index walls)
+{
+  std::vector<double> means;
+  const Index perSide = walls / 6, perBoxSide = (scene.Mesh.FaceCount() - walls) / 6;
+  for (int side = 0; side < 12; ++side)
+  {
+    const Index begin = side < 6 ? side * perSide : walls + (side - 6) * perBoxSide;
+    const Index end = begin + (side < 6 ? perSide : perBoxSide);
+    means.push_back(MeanRadiosity(scene.Mesh, radiosity, [&](Index f) {
+      return f >= begin && f < end && scene.Materials.Emission[f].maxCoeff() == 0.0;
+    }));
+  }
+  return means;
 }
 
 /// Prints a measured error with the solve's size, so the test log keeps the numbers.

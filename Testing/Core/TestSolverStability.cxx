@@ -37,16 +37,8 @@ TEST(SolverStability, ContactAndCornersStayBoundedAndConverge)
 {
   // A box resting on the floor of a closed room (its bottom face on the floor, its sides
   // meeting the floor at right angles), and the room's own corners.
-  TriangleMesh mesh = RoomAt(16, Vector3::Zero());
-  const Index walls = mesh.FaceCount();
-  TriangleMesh box = Cube(4);
-  for (Vector3& p : box.Points)
-  {
-    p = Vector3(0.3, 0.3, 0.0) + 0.3 * p;
-  }
-  Append(mesh, box, Vector3::Zero());
-  SolvedScene scene(std::move(mesh), Vector3::Constant(0.6));
-  LightTheCeiling(scene, Vector3::Zero(), 0, walls);
+  Index walls = 0;
+  SolvedScene scene = BoxInARoom(16, walls);
   // The floor beside the box, where its sides meet the floor.
   auto nearBox = [&](Index f) {
     const Vector3 c = scene.FaceCentroid(f);
