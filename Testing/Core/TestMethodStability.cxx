@@ -97,7 +97,7 @@ TEST(MethodStability, ContactAndCornersStayBounded)
     EXPECT_LE(mostH, 1.001 * mostB);
     EXPECT_TRUE(solver.Statistics().Converged);
   }
-  // With the form factor closure the residual no longer falls in order (measured 0.10% and 0.58%),
+  // With the form factor closure the residual no longer falls in order (measured 0.20% and 0.65%),
   // as for face clusters; it stays small.
   EXPECT_LT(std::max(residuals[0], residuals[1]), 0.02);
   const ProgressiveRadiosity shot = Shoot(scene, 1e-2);
