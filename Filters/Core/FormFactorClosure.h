@@ -29,6 +29,18 @@ namespace fcr
 /// Probe rays per leaf, cosine-distributed over the hemispheres of its sample points.
 constexpr int ClosureProbeRays = 32;
 
+/// With the closure, refinement judges a link as if its source's radiosity were at least this
+/// fraction of its receiver's mean irradiance (the light the closure could move onto it). A
+/// link's error is its source's radiosity times its form factor's error, so a link from a black
+/// object was never refined: a closed black box stayed one link to the whole room, carrying
+/// nothing, and every wall's form factor sum looked short by the box's share. The closure then
+/// raised the sums with the other links' light: a closed room with a black box absorbed 9.6%
+/// more than its lamp emitted (-0.3% with the floor; Room and contact scenes kept their link
+/// counts within 1%). Not covered: receivers that reflect nothing (their irradiance is not
+/// known from their power), so in a scene lit directly only, with rho 0 everywhere, the
+/// closure still adds light behind an occluder (1.5% in the mesh-independence room).
+constexpr double ClosureRadiosityFloor = 0.1;
+
 /// The share in [-1, 1] of each link's error bound to add to its form factor, for a leaf whose
 /// links' form factors sum to `formFactorSum` with error bounds summing to `uncertainty`;
 /// `enclosed`: every probe ray from it met the scene. The sum is moved to 1 where the leaf is

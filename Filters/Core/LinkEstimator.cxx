@@ -45,6 +45,12 @@ void Pairing(int count, std::uint64_t seed, std::array<int, LinkEstimator::Maxim
   }
 }
 
+/// The emission the link's visible pairs see (kernel-weighted), over the source's mean emission.
+float EmissionWeight(double emittingKernelSum, double kernelSum, double meanEmission)
+{
+  return meanEmission > 0.0 && kernelSum > 0.0 ? static_cast<float>(emittingKernelSum / (kernelSum * meanEmission)) : 1.0f;
+}
+
 } // namespace
 
 LinkEstimator::LinkEstimator(const TransportElements& elements, const RayCaster& rays, int samples, TransferMode mode,
@@ -75,6 +81,15 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     ny[k] = sn[k].cast<double>();
   }
   Pairing(n, Hash(this->Seed, receiver, source, 2), order);
+  // Whether the source's samples all lie on faces of one emission (then it sends as it is).
+  bool evenEmission = true;
+  double sampledEmission = 0.0; // the mean emission at the source's samples
+  for (int k = 0; k < n; ++k)
+  {
+    const Vector3& e = this->Elements.Materials.Emission[sf[k]];
+    evenEmission = evenEmission && e == this->Elements.Materials.Emission[sf[0]];
+    sampledEmission += e.mean() / n;
+  }
 
   const TransportElement& r = this->Elements[receiver];
   const TransportElement& s = this->Elements[source];
@@ -150,10 +165,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       {
         ++visible;
         lightDirection += kernel * d.normalized();
-        if (volumeSource)
-        {
-          emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
-        }
+        emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
       }
     }
     kernels[k] = kernel;
@@ -214,7 +226,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     link.Transport = gain * direction;
     link.Visibility = static_cast<float>(visibility);
     const double meanEmission = s.Emission.mean();
-    link.EmissionWeight = meanEmission > 0.0 ? static_cast<float>(emissionSeen / (sum * meanEmission)) : 1.0f;
+    link.EmissionWeight = EmissionWeight(emissionSeen, sum, meanEmission);
     double shadingError = 0.0;
     for (int k = 0; k < n; ++k)
     {
@@ -230,6 +242,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   {
     link.Transport = Vector3(std::min(s.Area * mean, formFactorLimit), 0.0, 0.0);
     link.Visibility = 1.0f;
+    link.EmissionWeight = evenEmission ? 1.0f : EmissionWeight(emissionSeen, sum, sampledEmission);
     link.ErrorFactor = static_cast<float>(r.Area * (s.Area * (highest - lowest) + std::max(0.0, s.Area * mean - formFactorLimit)));
     return estimate;
   }
@@ -249,6 +262,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   // pair: the link carries the bound, and the excess counts as error so it gets refined.
   const double kernel = std::min(mean, formFactorLimit / s.Area);
   const double excess = mean - kernel;
+  link.EmissionWeight = evenEmission ? 1.0f : EmissionWeight(emissionSeen, sum, sampledEmission);
   double scale2 = 0.0; // |m|^2
   const double lengthR = meanNormalR.norm(), lengthS = meanNormalS.norm();
   if (lengthR > 0.05 && lengthS > 0.05 && facingProduct > 0.1 * lengthR * lengthS)

@@ -30,6 +30,21 @@ Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
   return rho.cwiseProduct(h) + e;
 }
 
+/// An element's mean irradiance per channel, from its scalar power (0 where it reflects nothing).
+Vector3 MeanIrradiance(const TransportElement& element)
+{
+  Vector3 irradiance = Vector3::Zero();
+  if (element.Area > 0.0)
+  {
+    const Vector3 reflected = (element.ScalarPower / element.Area - element.Emission).cwiseMax(0.0);
+    for (int c = 0; c < 3; ++c)
+    {
+      irradiance[c] = element.Reflectance[c] > 0.0 ? reflected[c] / element.Reflectance[c] : 0.0;
+    }
+  }
+  return irradiance;
+}
+
 /// Volume clustering transfers vectors only.
 RadiositySettings Checked(RadiositySettings settings)
 {
@@ -75,15 +90,7 @@ void RadiositySolver::OpenWithEstimate(Index e)
   const TransportElement& parent = elements[e];
   // Until the next push-pull reaches them, new children carry the parent's irradiance, so that
   // links from them are judged (and gathered) with light they really have.
-  Vector3 irradiance = Vector3::Zero();
-  if (parent.Area > 0.0)
-  {
-    const Vector3 reflected = (parent.ScalarPower / parent.Area - parent.Emission).cwiseMax(0.0);
-    for (int c = 0; c < 3; ++c)
-    {
-      irradiance[c] = parent.Reflectance[c] > 0.0 ? reflected[c] / parent.Reflectance[c] : 0.0;
-    }
-  }
+  const Vector3 irradiance = MeanIrradiance(parent);
   for (int i = 0; i < count; ++i)
   {
     TransportElement& child = elements[parent.FirstChild + i];
@@ -124,7 +131,12 @@ bool RadiositySolver::WithinBudget(Index e, std::int64_t links)
 bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
 {
   TransportElements& elements = *this->Hierarchy;
-  const double error = this->SourceRadiosity(link.Source) * link.ErrorFactor;
+  // With the closure, a dark source's link still decides its receiver's form factor sum,
+  // which the closure then moves with the other links' light (FormFactorClosure.h).
+  const double radiosity = this->Settings.FormFactorClosure
+    ? std::max(this->SourceRadiosity(link.Source), ClosureRadiosityFloor * MeanIrradiance(elements[receiver]).mean())
+    : this->SourceRadiosity(link.Source);
+  const double error = radiosity * link.ErrorFactor;
   const double threshold = this->Threshold * (link.PartlyOccluded ? this->Settings.OccludedEpsilonFactor : 1.0);
   const bool splitReceiver = elements.CanSplit(receiver), splitSource = elements.CanSplit(link.Source);
   if (error <= threshold || (!splitReceiver && !splitSource))
@@ -311,7 +323,9 @@ void RadiositySolver::Gather(bool unitRadiosity)
             if (s.Area > 0.0)
             {
               gathered.Used |= 1u;
-              const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : s.ScalarPower;
+              const Vector3 power = unitRadiosity
+                ? Vector3(Vector3::Constant(s.Area))
+                : Vector3((s.ScalarPower + (link.EmissionWeight - 1.0) * s.Area * s.Emission).cwiseMax(0.0));
               gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
               uncertain += (link.ErrorFactor / (r.Area * s.Area)) * power;
             }
@@ -335,8 +349,11 @@ void RadiositySolver::Gather(bool unitRadiosity)
           }
           else
           {
+            // The emission part of the power vector, S e, counts as much as the link's samples
+            // see of it (TransportLink::EmissionWeight).
             toward = unitRadiosity ? Vector3(Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m))))
-                                   : Vector3((-(s.Power.transpose() * m)).cwiseMax(0.0));
+                                   : Vector3((-(s.Power.transpose() * m) -
+                                       (link.EmissionWeight - 1.0) * s.NormalSum.dot(m) * s.Emission).cwiseMax(0.0));
           }
           gathered.Add(m, link.Visibility * toward);
           if (s.Area > 0.0 && r.Area > 0.0)

@@ -39,10 +39,15 @@ struct TransportLink
   /// The link's error per unit radiosity of its source (area^2 times kernel spread).
   float ErrorFactor = 0.0f;
   bool PartlyOccluded = false;
-  /// Volume clustering, links from a volume cluster: the emission the link's visible sample
-  /// pairs see (kernel-weighted), over the cluster's mean emission; 1 elsewhere. A lamp fills
-  /// a small part of its cluster, and the mean radiosity alone would spread its light over
-  /// faces the receiver does not see.
+  /// How much of its source's emission the link carries: the emission its visible sample
+  /// pairs see (kernel-weighted) over the mean at the source's samples; exactly 1 where those
+  /// all lie on faces of one emission. A lamp fills part of its cluster, and a cluster sending
+  /// as if it shone evenly gave the receivers that see the lamp better than the rest of the
+  /// cluster too little: each such link is off by far less than Epsilon, but they all lean
+  /// one way (refinement splits the source for the receivers near it, the far ones keep the
+  /// uneven cluster), and a closed room lit directly absorbed 1.15% less than its lamp emitted
+  /// (0.1% more with the weight; Documentation/solver.md, "Energy balance"). Volume clustering, links from a volume cluster: over the
+  /// cluster's mean emission, and the gather sends its mean radiosity with this emission.
   float EmissionWeight = 1.0f;
 };
 

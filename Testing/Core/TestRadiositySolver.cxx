@@ -126,7 +126,7 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
   const RadiosityStatistics& stats = solver.Statistics();
   Measured("closed room: energy residual", stats.EnergyResidual, solver);
   EXPECT_GT(stats.EmittedPower, 0.0);
-  // Measured 0.08% with the form factor closure (0.15% without).
+  // Measured 0.09% with the form factor closure (0.15% without).
   EXPECT_LT(stats.EnergyResidual, 0.0012) << "absorbed " << stats.AbsorbedPower << " emitted " << stats.EmittedPower;
   EXPECT_TRUE(stats.Converged);
   // Colour bleeding: the floor next to the red wall is redder than the floor next to the
@@ -145,6 +145,43 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
     return red / blue;
   };
   EXPECT_GT(floorRedness(0.05), 1.1 * floorRedness(0.95));
+}
+
+TEST(RadiositySolver, EnergyBalanceAtTheDefaultEpsilon)
+{
+  // Three closed rooms at the default Epsilon, each once a way to lose or make light:
+  // - Room(8) (floating box, red wall): 0.60% before the emission weight, 0.15% with it;
+  // - the empty room lit directly (rho 0), so every link from the lamp's clusters counts: it
+  //   absorbed 0.86% less than the lamp emitted (1.15% without the closure) when clusters holding
+  //   part of the lamp sent as if they shone evenly (TransportLink::EmissionWeight), +0.14% with
+  //   the weight;
+  // - a black box floating in the room: links from it were never refined, so the walls' form
+  //   factor sums looked short and the closure filled them with the other links' light, +9.6%
+  //   (+10.5% with the weight alone; ClosureRadiosityFloor), -0.28% with the floor.
+  auto residual = [](SolvedScene& scene, const char* what) {
+    const RadiosityStatistics& s = scene.Solve().Statistics();
+    Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
+    return s.EnergyResidual;
+  };
+  SolvedScene room = Room(8);
+  EXPECT_LT(residual(room, "Room(8): (absorbed - emitted) / emitted"), 0.005);
+
+  Index walls = 0;
+  SolvedScene lit = BoxInARoom(16, walls, 0.2);
+  TriangleMesh empty = RoomAt(16, Vector3::Zero());
+  SolvedScene direct(std::move(empty), Vector3::Zero());
+  for (Index f = 0; f < direct.Mesh.FaceCount(); ++f)
+  {
+    direct.Materials.Emission[f] = lit.Materials.Emission[f];
+  }
+  EXPECT_LT(residual(direct, "empty room lit directly: (absorbed - emitted) / emitted"), 0.005);
+
+  SolvedScene black = BoxInARoom(8, walls, 0.2);
+  for (Index f = walls; f < black.Mesh.FaceCount(); ++f)
+  {
+    black.Materials.Reflectance[f].setZero();
+  }
+  EXPECT_LT(residual(black, "room with a black box: (absorbed - emitted) / emitted"), 0.005);
 }
 
 TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
@@ -167,8 +204,8 @@ TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
   Measured("torus room: energy residual at Epsilon 1e-4", coarse, *scene.Solver);
   const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
   Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
-  // Measured: 0.04% at 1e-4 and 0.06% at 3e-5 with the form factor closure (FormFactorClosure.h;
-  // 3.9% and 3.0% without it, 6.2% and 3.7% before the clustering's costs were rounded). The
+  // Measured: 0.21% at 1e-4 and 0.10% at 3e-5 with the form factor closure (FormFactorClosure.h;
+  // 0.04% and 0.06% before the emission weight and the closure's radiosity floor; 3.9% and 3.0% without it, 6.2% and 3.7% before the clustering's costs were rounded). The
   // issue asks 0.5% in any closed scene.
   EXPECT_LT(coarse, 0.005);
   EXPECT_LT(fine, 0.005);
@@ -362,7 +399,7 @@ TEST(RadiositySolver, BudgetsStopRefinementAndKeepAConsistentSolution)
     // whole scene refined to the last Epsilon step), and the mean radiosity close to the
     // unlimited solve's.
     EXPECT_TRUE(s.Converged);
-    EXPECT_LT(s.EnergyResidual, 0.005); // measured 0.16% and 0.01% (1.7% and 1.2% before the closure)
+    EXPECT_LT(s.EnergyResidual, 0.005); // measured 0.07% and 0.08% (1.7% and 1.2% before the closure)
     double mean = 0.0, freeMean = 0.0;
     for (std::size_t f = 0; f < freeRadiosity.size(); ++f)
     {

@@ -64,10 +64,11 @@ TEST(SolverStability, ContactAndCornersStayBoundedAndConverge)
     EXPECT_LE(mostIrradiance, 1.001 * brightest);
     EXPECT_TRUE(solver.Statistics().Converged);
   }
-  // Converging: the last step of Epsilon changes the floor beside the box by under 3% (0.4% in
-  // the runs measured: 0.250, 0.268, 0.269; the Monte Carlo reference at 256 paths per face
-  // says 0.259 there), and the energy residual stays small at every step: 1.2%, 1.6%, 0.8%
-  // measured with the form factor closure (4.0%, 2.2%, 1.4% before it; not in order now).
+  // Converging: the last step of Epsilon changes the floor beside the box by under 3% (0.5% in
+  // the runs measured: 0.245, 0.263, 0.265; the Monte Carlo reference at 256 paths per face
+  // says 0.259 there), and the energy residual stays small at every step: 0.45%, 0.62%, 0.37%
+  // measured with the emission weight and the closure's radiosity floor (1.3%, 1.6%, 0.9%
+  // before them, 4.0%, 2.2%, 1.4% before the form factor closure).
   EXPECT_LT(std::abs(levels[2] / levels[1] - 1.0), 0.03);
   for (const double residual : residuals)
   {
@@ -174,8 +175,9 @@ TEST(SolverStability, MeshIndependence)
 {
   // The same room and box tessellated at three resolutions (81x apart). The issue asks that the
   // mean radiosity of every wall and box side agree within 2%: NOT met. The worst wall or box
-  // side differs from the finest by 3.1% (480 faces) and 2.9% (4,320 faces) with the form
-  // factor closure, 9.2% before it (Documentation/stability.md). This guards that size.
+  // side differs from the finest by 3.3% (480 faces) and 3.5% (4,320 faces) (3.1% and 2.9%
+  // before the emission weight; 9.2% before the form factor closure, Documentation/stability.md).
+  // This guards that size.
   std::vector<std::vector<double>> regions;
   std::vector<Index> faces;
   for (const int n : { 6, 18, 54 })
