@@ -255,6 +255,17 @@ inline std::vector<double> Regions(const SolvedScene& scene, const LargeVector<V
   return means;
 }
 
+/// The largest |a[r] / b[r] - 1| over regions r: how far two sets of region means are apart.
+inline double WorstRatio(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double worst = 0.0;
+  for (std::size_t r = 0; r < a.size(); ++r)
+  {
+    worst = std::max(worst, std::abs(a[r] / b[r] - 1.0));
+  }
+  return worst;
+}
+
 /// Prints a measured error with the solve's size, so the test log keeps the numbers.
 inline void Measured(const char* what, double value, const RadiositySolver& solver)
 {

@@ -39,16 +39,6 @@ SolvedScene TwoRooms(double gap, Index& lit)
   return scene;
 }
 
-double WorstRatio(const std::vector<double>& a, const std::vector<double>& b)
-{
-  double worst = 0.0;
-  for (std::size_t r = 0; r < a.size(); ++r)
-  {
-    worst = std::max(worst, std::abs(a[r] / b[r] - 1.0));
-  }
-  return worst;
-}
-
 /// Largest irradiance and largest radiosity of any face (H <= max B: no face receives more than
 /// the brightest surface sends).
 std::pair<double, double> MostIrradianceAndRadiosity(const LargeVector<Vector3>& h, const LargeVector<Vector3>& b)

@@ -174,24 +174,28 @@ TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
 TEST(SolverStability, MeshIndependence)
 {
   // The same room and box tessellated at three resolutions (81x apart). The issue asks that the
-  // mean radiosity of every wall and box side agree within 2%: NOT met. The worst wall or box
-  // side differs from the finest by 3.3% (480 faces) and 3.5% (4,320 faces) (3.1% and 2.9%
-  // before the emission weight; 9.2% before the form factor closure, Documentation/stability.md).
-  // This guards that size.
-  std::vector<std::vector<double>> regions;
-  std::vector<Index> faces;
+  // mean radiosity of every wall and box side agree within 2%. At the default settings: NOT met,
+  // the worst wall or box side differs from the finest by 3.3% (480 faces) and 3.5% (4,320
+  // faces) (3.1% and 2.9% before the emission weight; 9.2% before the form factor closure,
+  // Documentation/stability.md); this guards that size. Met with finer links: at Epsilon 1e-5
+  // and 32 samples per link, 1.15% and 1.51% (1.9% and 2.2% at 1e-5 with 16 samples). The four
+  // box sides are equally lit in the exact answer; their spread within one solve is of the same
+  // size, so the differences are the solver's per-region error, not a trend with the mesh.
+  std::vector<std::unique_ptr<SolvedScene>> scenes;
+  std::vector<Index> walls;
   for (const int n : { 6, 18, 54 })
   {
     TriangleMesh mesh = RoomAt(n, Vector3::Zero());
-    const Index walls = mesh.FaceCount();
+    walls.push_back(mesh.FaceCount());
     TriangleMesh box = Cube(n / 3);
     for (Vector3& p : box.Points)
     {
       p = Vector3(0.35, 0.35, 0.2) + 0.3 * p;
     }
     Append(mesh, box, Vector3::Zero());
-    SolvedScene scene(std::move(mesh), Vector3::Constant(0.6));
-    for (Index f = 0; f < walls; ++f)
+    scenes.push_back(std::make_unique<SolvedScene>(std::move(mesh), Vector3::Constant(0.6)));
+    SolvedScene& scene = *scenes.back();
+    for (Index f = 0; f < walls.back(); ++f)
     {
       const Vector3 c = scene.FaceCentroid(f);
       if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 1.0 / 6.0 && std::abs(c.y() - 0.5) < 1.0 / 6.0)
@@ -199,30 +203,45 @@ TEST(SolverStability, MeshIndependence)
         scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
       }
     }
-    scene.Solve();
-    faces.push_back(scene.Mesh.FaceCount());
-    std::vector<double> means;
-    const Index perSide = walls / 6, perBoxSide = (scene.Mesh.FaceCount() - walls) / 6;
-    for (int side = 0; side < 12; ++side)
-    {
-      const Index begin = side < 6 ? side * perSide : walls + (side - 6) * perBoxSide;
-      const Index end = begin + (side < 6 ? perSide : perBoxSide);
-      means.push_back(MeanRadiosity(scene, [&](Index f) {
-        return f >= begin && f < end && scene.Materials.Emission[f].maxCoeff() == 0.0;
-      }));
-    }
-    regions.push_back(means);
   }
-  const std::size_t finest = regions.size() - 1;
-  for (std::size_t k = 0; k < finest; ++k)
-  {
-    double worst = 0.0;
-    for (std::size_t r = 0; r < regions[k].size(); ++r)
+  // Per resolution coarser than the finest, the worst wall or box side against the finest.
+  auto worstAgainstFinest = [&](const RadiositySettings& settings) {
+    std::vector<std::vector<double>> regions;
+    for (std::size_t k = 0; k < scenes.size(); ++k)
     {
-      worst = std::max(worst, std::abs(regions[k][r] / regions[finest][r] - 1.0));
+      SolvedScene& scene = *scenes[k];
+      scene.Solve(settings);
+      std::vector<double> means;
+      const Index perSide = walls[k] / 6, perBoxSide = (scene.Mesh.FaceCount() - walls[k]) / 6;
+      for (int side = 0; side < 12; ++side)
+      {
+        const Index begin = side < 6 ? side * perSide : walls[k] + (side - 6) * perBoxSide;
+        const Index end = begin + (side < 6 ? perSide : perBoxSide);
+        means.push_back(MeanRadiosity(scene, [&](Index f) {
+          return f >= begin && f < end && scene.Materials.Emission[f].maxCoeff() == 0.0;
+        }));
+      }
+      regions.push_back(means);
     }
-    std::printf("[ measured ] %lld faces against %lld: worst wall or box side differs by %.4f\n", (long long)faces[k],
-      (long long)faces[finest], worst);
-    EXPECT_LT(worst, 0.04) << faces[k] << " faces";
+    std::vector<double> worst;
+    for (std::size_t k = 0; k + 1 < regions.size(); ++k)
+    {
+      worst.push_back(WorstRatio(regions[k], regions.back()));
+      std::printf("[ measured ] Epsilon %.0e, %d samples: %lld faces against %lld: worst wall or box side differs by "
+                  "%.4f\n",
+        settings.Epsilon, settings.SamplesPerLink, (long long)scenes[k]->Mesh.FaceCount(),
+        (long long)scenes.back()->Mesh.FaceCount(), worst.back());
+    }
+    return worst;
+  };
+  for (const double worst : worstAgainstFinest(RadiositySettings()))
+  {
+    EXPECT_LT(worst, 0.04);
+  }
+  RadiositySettings fine = WithEpsilon(1e-5);
+  fine.SamplesPerLink = 32;
+  for (const double worst : worstAgainstFinest(fine))
+  {
+    EXPECT_LT(worst, 0.02) << "the issue's 2%";
   }
 }
