@@ -81,15 +81,6 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     ny[k] = sn[k].cast<double>();
   }
   Pairing(n, Hash(this->Seed, receiver, source, 2), order);
-  // Whether the source's samples all lie on faces of one emission (then it sends as it is).
-  bool evenEmission = true;
-  double sampledEmission = 0.0; // the mean emission at the source's samples
-  for (int k = 0; k < n; ++k)
-  {
-    const Vector3& e = this->Elements.Materials.Emission[sf[k]];
-    evenEmission = evenEmission && e == this->Elements.Materials.Emission[sf[0]];
-    sampledEmission += e.mean() / n;
-  }
 
   const TransportElement& r = this->Elements[receiver];
   const TransportElement& s = this->Elements[source];
@@ -118,6 +109,9 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   }
 
   const bool volumeSource = this->VolumeClustering && s.Kind == ElementKind::VolumeCluster;
+  // A source whose samples all lie on faces of one emission sends it as it is.
+  const bool evenEmission = s.EvenEmission && !volumeSource;
+  const double sampledEmission = s.SampledEmission;
   std::array<double, MaximumSamples> kernels;
   double sum = 0.0, unoccludedSum = 0.0;
   double lowest = std::numeric_limits<double>::infinity(), highest = 0.0;
@@ -165,7 +159,10 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       {
         ++visible;
         lightDirection += kernel * d.normalized();
-        emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
+        if (!evenEmission)
+        {
+          emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
+        }
       }
     }
     kernels[k] = kernel;

@@ -101,12 +101,18 @@ Index TransportElements::Append(TransportElement&& element, Index parent)
   std::vector<Index> faces(this->SamplesPerElement);
   std::uint64_t state = this->SampleSeed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(e + 1));
   this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data(), faces.data());
+  TransportElement& added = this->Elements[e];
+  double emission = 0.0;
   for (int k = 0; k < this->SamplesPerElement; ++k)
   {
     this->Points.push_back(points[k].cast<float>());
     this->Normals.push_back(normals[k].cast<float>());
     this->Faces.push_back(static_cast<std::int32_t>(faces[k]));
+    const Vector3& e = this->Materials.Emission[faces[k]];
+    added.EvenEmission = added.EvenEmission && e == this->Materials.Emission[faces[0]];
+    emission += e.mean() / this->SamplesPerElement;
   }
+  added.SampledEmission = emission;
   return e;
 }
 

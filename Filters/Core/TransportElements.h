@@ -89,6 +89,10 @@ struct TransportElement
   /// lamp occludes (the ceiling above it) would take half its light.
   float PeakEmission = 0.0f;
   float PeakRadiosity = 0.0f;
+  /// The mean emission (over channels) at the element's sample points, and whether they all lie
+  /// on faces of one emission: a link's EmissionWeight is 1 from such a source.
+  double SampledEmission = 0.0;
+  bool EvenEmission = true;
 
   /// Irradiance gathered over this element's own links, by direction class. What reaches its
   /// faces adds its ancestors' (push-pull and post-processing carry that down).
