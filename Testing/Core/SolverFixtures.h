@@ -239,7 +239,34 @@ inline SolvedScene BoxInARoom(int n, Index& walls, double lift = 0.0, double sca
   return scene;
 }
 
-/// The mean radiosity of each wall and box side of BoxInARoom, lamp faces left out.
+/// The scene of the mesh-independence cases: a closed unit room (n x n squares per wall, rho
+/// 0.6), a lamp of 1/3 x 1/3 in the middle of the ceiling (emission 10) and a box of side 0.3
+/// floating at height 0.2, tessellated n / 3 per side. With n a multiple of 6 every
+/// resolution has the same lamp and box (BoxInARoom's lamp edge falls inside faces).
+inline SolvedScene MeshIndependenceRoom(int n, Index& walls)
+{
+  TriangleMesh mesh = RoomAt(n, Vector3::Zero());
+  walls = mesh.FaceCount();
+  TriangleMesh box = Cube(n / 3);
+  for (Vector3& p : box.Points)
+  {
+    p = Vector3(0.35, 0.35, 0.2) + 0.3 * p;
+  }
+  Append(mesh, box, Vector3::Zero());
+  SolvedScene scene(std::move(mesh), Vector3::Constant(0.6));
+  for (Index f = 0; f < walls; ++f)
+  {
+    const Vector3 c = scene.FaceCentroid(f);
+    if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 1.0 / 6.0 && std::abs(c.y() - 0.5) < 1.0 / 6.0)
+    {
+      scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
+    }
+  }
+  return scene;
+}
+
+/// The mean radiosity of each wall and box side of BoxInARoom (or MeshIndependenceRoom), lamp
+/// faces left out.
 inline std::vector<double> Regions(const SolvedScene& scene, const LargeVector<Vector3>& radiosity, Index walls)
 {
   std::vector<double> means;

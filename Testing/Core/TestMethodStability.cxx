@@ -147,21 +147,38 @@ TEST(MethodStability, UnitsDoNotChangeTheRadiosity)
   EXPECT_EQ(c, metres.Solver->Radiosity) << "a power-of-two scale changes no rounding";
   // Measured 1.5% (face clusters 0.13%; why volume clusters move more is not investigated).
   EXPECT_LT(worst, 0.03);
+
+  // Progressive shoots on the faces themselves with ray-cast form factors: units enter only
+  // through the rays' relative margins.
+  const std::vector<double> shotMetres = Regions(metres, Shoot(metres, 1e-2).Radiosity, walls);
+  const std::vector<double> shotKilometres = Regions(kilometres, Shoot(kilometres, 1e-2).Radiosity, walls);
+  const double shotWorst = WorstRatio(shotKilometres, shotMetres);
+  std::printf("[ measured ] Progressive, metres against scale 1e-3: worst wall or box side %.4f\n", shotWorst);
+  EXPECT_LT(shotWorst, 0.005);
 }
 
 TEST(MethodStability, MeshIndependence)
 {
-  std::vector<std::vector<double>> regions;
-  for (const int n : { 8, 24 })
+  // The scene of SolverStability.MeshIndependence at 480 and 1,920 faces (Progressive takes 30 s
+  // at its 4,320 and minutes at 38,880).
+  std::vector<std::vector<double>> face, volume, shot;
+  std::vector<Index> faces;
+  for (const int n : { 6, 12 })
   {
     Index walls = 0;
-    SolvedScene scene = BoxInARoom(n, walls, 0.2);
-    regions.push_back(Regions(scene, scene.SolveWithVolumeClusters().Radiosity, walls));
+    SolvedScene scene = MeshIndependenceRoom(n, walls);
+    face.push_back(Regions(scene, scene.Solve().Radiosity, walls));
+    volume.push_back(Regions(scene, scene.SolveWithVolumeClusters().Radiosity, walls));
+    shot.push_back(Regions(scene, Shoot(scene, 1e-2).Radiosity, walls));
+    faces.push_back(scene.Mesh.FaceCount());
   }
-  const double worst = WorstRatio(regions[0], regions[1]);
-  std::printf("[ measured ] VolumeCluster, 8 against 24 squares per wall: worst wall or box side %.4f\n", worst);
-  // Measured 15% (face clusters: 9.2% between 4,320 and 38,880 faces): the 2% is not met; this
-  // guards the size of the error.
-  EXPECT_LT(worst, 0.25);
-
+  const double faceWorst = WorstRatio(face[0], face[1]);
+  const double volumeWorst = WorstRatio(volume[0], volume[1]);
+  const double shotWorst = WorstRatio(shot[0], shot[1]);
+  std::printf("[ measured ] %lld against %lld faces: worst wall or box side FaceCluster %.4f, VolumeCluster %.4f, "
+              "Progressive %.4f\n",
+    (long long)faces[0], (long long)faces[1], faceWorst, volumeWorst, shotWorst);
+  EXPECT_LT(faceWorst, 0.04);
+  EXPECT_LT(volumeWorst, 0.02);
+  EXPECT_LT(shotWorst, 0.02);
 }

@@ -185,43 +185,15 @@ TEST(SolverStability, MeshIndependence)
   std::vector<Index> walls;
   for (const int n : { 6, 18, 54 })
   {
-    TriangleMesh mesh = RoomAt(n, Vector3::Zero());
-    walls.push_back(mesh.FaceCount());
-    TriangleMesh box = Cube(n / 3);
-    for (Vector3& p : box.Points)
-    {
-      p = Vector3(0.35, 0.35, 0.2) + 0.3 * p;
-    }
-    Append(mesh, box, Vector3::Zero());
-    scenes.push_back(std::make_unique<SolvedScene>(std::move(mesh), Vector3::Constant(0.6)));
-    SolvedScene& scene = *scenes.back();
-    for (Index f = 0; f < walls.back(); ++f)
-    {
-      const Vector3 c = scene.FaceCentroid(f);
-      if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 1.0 / 6.0 && std::abs(c.y() - 0.5) < 1.0 / 6.0)
-      {
-        scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
-      }
-    }
+    walls.push_back(0);
+    scenes.push_back(std::make_unique<SolvedScene>(MeshIndependenceRoom(n, walls.back())));
   }
   // Per resolution coarser than the finest, the worst wall or box side against the finest.
   auto worstAgainstFinest = [&](const RadiositySettings& settings) {
     std::vector<std::vector<double>> regions;
     for (std::size_t k = 0; k < scenes.size(); ++k)
     {
-      SolvedScene& scene = *scenes[k];
-      scene.Solve(settings);
-      std::vector<double> means;
-      const Index perSide = walls[k] / 6, perBoxSide = (scene.Mesh.FaceCount() - walls[k]) / 6;
-      for (int side = 0; side < 12; ++side)
-      {
-        const Index begin = side < 6 ? side * perSide : walls[k] + (side - 6) * perBoxSide;
-        const Index end = begin + (side < 6 ? perSide : perBoxSide);
-        means.push_back(MeanRadiosity(scene, [&](Index f) {
-          return f >= begin && f < end && scene.Materials.Emission[f].maxCoeff() == 0.0;
-        }));
-      }
-      regions.push_back(means);
+      regions.push_back(Regions(*scenes[k], scenes[k]->Solve(settings).Radiosity, walls[k]));
     }
     std::vector<double> worst;
     for (std::size_t k = 0; k + 1 < regions.size(); ++k)
