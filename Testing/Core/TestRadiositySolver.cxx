@@ -184,6 +184,31 @@ TEST(RadiositySolver, EnergyBalanceAtTheDefaultEpsilon)
   EXPECT_LT(residual(black, "room with a black box: (absorbed - emitted) / emitted"), 0.005);
 }
 
+TEST(RadiositySolver, EnergyBalanceInTheHardClosedScenesAtEpsilon1e5)
+{
+  // The closed scenes furthest from balance at the default Epsilon (Documentation/solver.md,
+  // "Energy balance"): a box standing on a coarse floor -0.84%, the mesh-independence room at
+  // 38,880 faces +0.93%. At Epsilon 1e-5 every closed scene measured is within the 0.5%:
+  // these two -0.24% and +0.30%, the black box -0.08% (the box on a 16-square floor -0.37%, the
+  // torus room +0.24%, measured by hand).
+  auto residual = [](SolvedScene scene, const char* what) {
+    const RadiosityStatistics& s = scene.Solve(WithEpsilon(1e-5)).Statistics();
+    Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
+    return s.EnergyResidual;
+  };
+  Index walls = 0;
+  EXPECT_LT(residual(BoxInARoom(8, walls), "box on the floor, Epsilon 1e-5: (absorbed - emitted) / emitted"), 0.005);
+  EXPECT_LT(residual(MeshIndependenceRoom(54, walls),
+              "mesh-independence room, 38,880 faces, Epsilon 1e-5: (absorbed - emitted) / emitted"),
+    0.005);
+  SolvedScene black = BoxInARoom(8, walls, 0.2);
+  for (Index f = walls; f < black.Mesh.FaceCount(); ++f)
+  {
+    black.Materials.Reflectance[f].setZero();
+  }
+  EXPECT_LT(residual(std::move(black), "black box, Epsilon 1e-5: (absorbed - emitted) / emitted"), 0.005);
+}
+
 TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
 {
   // Once the solver's known weak spot (Documentation/solver.md): a closed room (rho 0.6) with a
