@@ -268,10 +268,11 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
 bool DecodeForMesh(
   vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
 {
-  if (!Decode(fd, tree, problemText))
-  {
-    return false;
-  }
+  return Decode(fd, tree, problemText) && CheckForMesh(mesh, tree, problemText);
+}
+
+bool CheckForMesh(const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
+{
   const std::string problem = fcr::CheckFaceClusterTreeMesh(tree, mesh);
   if (!problem.empty())
   {

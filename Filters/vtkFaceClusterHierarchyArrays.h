@@ -44,6 +44,10 @@ bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& pr
 /// points and triangles): a hierarchy that rode along while the mesh was edited is refused.
 bool DecodeForMesh(vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree,
   std::string& problem);
+
+/// The second half of DecodeForMesh, for a tree already decoded: false (the tree emptied, the
+/// reason in `problem`) when it was not built for `mesh` or its leaves were edited.
+bool CheckForMesh(const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problem);
 }
 
 #endif

@@ -86,6 +86,38 @@ void AddStatistics(const fcr::RadiosityStatistics& s, int method, vtkFieldData* 
   AddStatistic<vtkDoubleArray>(fd, "EnergyResidual", s.EnergyResidual);
 }
 
+/// Wall seconds of the filter's own stages around the solver (its phases are timed inside it).
+struct FilterStages
+{
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point Start = Clock::now();
+  Clock::time_point Last = Start;
+  double Input = 0.0, HierarchyDecode = 0.0, HierarchyMeshCheck = 0.0, RayScene = 0.0, Output = 0.0,
+         ElementOutput = 0.0;
+
+  /// Seconds since the last lap (or the start), and starts the next.
+  double Lap()
+  {
+    const Clock::time_point now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Last).count();
+    this->Last = now;
+    return seconds;
+  }
+  double Total() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
+};
+
+/// The filter's stages, next to the solver's phases (Documentation/solver-arrays.md).
+void AddStatistics(const FilterStages& t, vtkFieldData* fd)
+{
+  AddStatistic<vtkDoubleArray>(fd, "InputSeconds", t.Input);
+  AddStatistic<vtkDoubleArray>(fd, "HierarchyDecodeSeconds", t.HierarchyDecode);
+  AddStatistic<vtkDoubleArray>(fd, "HierarchyMeshCheckSeconds", t.HierarchyMeshCheck);
+  AddStatistic<vtkDoubleArray>(fd, "RaySceneSeconds", t.RayScene);
+  AddStatistic<vtkDoubleArray>(fd, "OutputSeconds", t.Output);
+  AddStatistic<vtkDoubleArray>(fd, "ElementOutputSeconds", t.ElementOutput);
+  AddStatistic<vtkDoubleArray>(fd, "FilterSeconds", t.Total());
+}
+
 /// The statistics of a progressive solve: those of the face cluster solve that apply, under the
 /// same names, and its own.
 void AddStatistics(const fcr::ProgressiveStatistics& s, double setupSeconds, vtkFieldData* fd)
@@ -386,6 +418,7 @@ int vtkVectorRadiositySolve::RequestData(
     elementsOutput->Initialize();
     return 1;
   }
+  FilterStages stages;
   // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
   // stays to be mistaken for this one's.
   output->ShallowCopy(input);
@@ -420,32 +453,44 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("The input cannot be solved: " << problem << ".");
     return 0;
   }
+  stages.Input = stages.Lap();
   if (volumeClustering)
   {
     tree = fcr::SingleFaceForest(mesh); // HRVC builds its volume clusters over the faces themselves
+    stages.HierarchyDecode = stages.Lap();
     if (this->TransferMode == SCALAR)
     {
       vtkWarningMacro("TransferMode applies to Method FaceCluster only; VolumeCluster transfers vectors.");
     }
   }
-  else if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
+  else
   {
-    vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
-                  << "FaceClusterHierarchy to this mesh first, and solve its output.");
-    return 0;
+    bool fits = vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem);
+    stages.HierarchyDecode = stages.Lap();
+    if (fits)
+    {
+      fits = vtkFaceClusterHierarchyArrays::CheckForMesh(mesh, tree, problem);
+      stages.HierarchyMeshCheck = stages.Lap();
+    }
+    if (!fits)
+    {
+      vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
+                    << "FaceClusterHierarchy to this mesh first, and solve its output.");
+      return 0;
+    }
   }
   fcr::SurfaceMaterials materials;
   if (!this->ReadMaterials(input, materials))
   {
     return 0;
   }
+  stages.Input += stages.Lap();
 
   const auto progress = ProgressTo(this);
   try
   {
-    const auto start = std::chrono::steady_clock::now();
     const fcr::EmbreeRayCaster rays(mesh);
-    const double raySceneSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stages.RayScene = stages.Lap();
     fcr::RadiositySettings settings = this->Settings();
     settings.VolumeClustering = volumeClustering;
     fcr::RadiositySolver solver(mesh, tree, materials, rays, settings);
@@ -455,6 +500,7 @@ int vtkVectorRadiositySolve::RequestData(
       output->Initialize();
       return 1;
     }
+    stages.Lap(); // the solver's phases, timed inside it
     vtkCellData* cd = output->GetCellData();
     cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
     cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
@@ -465,8 +511,7 @@ int vtkVectorRadiositySolve::RequestData(
     }
     // The ray-casting scene is built here, not by the solver; count it as setup.
     fcr::RadiosityStatistics s = solver.Statistics();
-    s.SetupSeconds += raySceneSeconds;
-    AddStatistics(s, this->Method, output->GetFieldData());
+    s.SetupSeconds += stages.RayScene;
     if (s.BudgetReached != fcr::Budget::None)
     {
       const char* what = s.BudgetReached == fcr::Budget::Elements
@@ -482,7 +527,11 @@ int vtkVectorRadiositySolve::RequestData(
                                                << "coarser than asked; raise the budget for more detail.");
     }
     AddSubFaceArrays(solver, output->GetFieldData());
+    stages.Output = stages.Lap();
     BuildElementsOutput(solver, mesh, elementsOutput);
+    stages.ElementOutput = stages.Lap();
+    AddStatistics(s, this->Method, output->GetFieldData());
+    AddStatistics(stages, output->GetFieldData());
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
   }

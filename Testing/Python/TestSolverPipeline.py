@@ -24,7 +24,8 @@ STATISTICS = [
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
     "SelfLinks", "RaysCast", "FacePushes", "ClosedLeaves", "SmallestFormFactorSum", "LargestFormFactorSum", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
-    "AbsorbedPower", "EnergyResidual",
+    "AbsorbedPower", "EnergyResidual", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
+    "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds",
 ]
 
 # Inside a closed enclosure of uniform reflectance rho and emission e, B = e / (1 - rho).
@@ -116,6 +117,12 @@ class SolverPipeline(unittest.TestCase):
         self.assertEqual(statistic(self.out, "HierarchyNodesPresent"), 2 * self.sphere.GetNumberOfCells() - 1)
         self.assertGreater(statistic(self.out, "Links"), 0)
         self.assertGreater(statistic(self.out, "RaysCast"), 0)
+        # The filter's stages and the solver's phases are disjoint parts of the filter's time.
+        stages = ["InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds", "SetupSeconds", "RefineSeconds",
+                  "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "OutputSeconds", "ElementOutputSeconds"]
+        self.assertTrue(all(statistic(self.out, name) >= 0.0 for name in stages))
+        self.assertLessEqual(statistic(self.out, "RaySceneSeconds"), statistic(self.out, "SetupSeconds"))
+        self.assertLessEqual(sum(statistic(self.out, name) for name in stages), statistic(self.out, "FilterSeconds"))
 
     def test_form_factor_closure_can_be_switched_off(self):
         # The inward sphere is closed: the closure corrects its leaves; switched off it corrects none.
