@@ -28,6 +28,7 @@ vtk_module_add_module(FaceClusterRadiosity::Filters
     "${fcr_filters_dir}/vtkVectorRadiositySolve.h"
   PRIVATE_HEADERS
     "${fcr_filters_dir}/vtkFaceClusterHierarchyArrays.h"
+    "${fcr_filters_dir}/vtkLargeArray.h"
     "${fcr_filters_dir}/vtkMuseumScene.h"
     "${fcr_filters_dir}/vtkPolyDataTriangles.h"
     "${fcr_filters_dir}/vtkRadiosityArrays.h"

@@ -1,7 +1,7 @@
 #include "vtkFaceClusterHierarchyArrays.h"
 
 #include "FaceClusterTreeDecoding.h"
-#include "LargeArray.h"
+#include "vtkLargeArray.h"
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -25,21 +25,6 @@ using fcr::TopologyComponents;
 
 const char* const AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
   NormalSumName, CentroidName, BoxName, MergeCostName };
-
-/// A named array of the given shape. Its memory comes from fcr::AllocateLarge: at millions of
-/// nodes, faulting in VTK's ordinary 4 KiB pages took 4 s of a 3M-face build's encoding.
-template <typename ArrayT>
-vtkNew<ArrayT> Make(const char* name, int components, vtkIdType tuples)
-{
-  using Value = typename ArrayT::ValueType;
-  vtkNew<ArrayT> array;
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  const vtkIdType values = components * tuples;
-  auto* memory = static_cast<Value*>(fcr::AllocateLarge(static_cast<std::size_t>(values) * sizeof(Value)));
-  array->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
-  return array;
-}
 
 /// Finds an array of the given name, type, components and tuples, or says what is wrong.
 template <typename ArrayT>
@@ -151,13 +136,13 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   Remove(fd);
   const vtkIdType n = tree.NodeCount();
 
-  auto version = Make<vtkIntArray>(VersionName, 1, 1);
+  auto version = vtkLargeArray::New<vtkIntArray>(VersionName, 1, 1);
   version->SetValue(0, fcr::FaceClusterTree::Version);
-  auto mesh = Make<vtkTypeUInt64Array>(MeshName, 2, 1);
+  auto mesh = vtkLargeArray::New<vtkTypeUInt64Array>(MeshName, 2, 1);
   mesh->SetValue(0, static_cast<vtkTypeUInt64>(tree.FaceCount));
   mesh->SetValue(1, tree.MeshChecksum);
 
-  auto topology = Make<vtkIdTypeArray>(TopologyName, TopologyComponents, n);
+  auto topology = vtkLargeArray::New<vtkIdTypeArray>(TopologyName, TopologyComponents, n);
   vtkIdType* t = topology->GetPointer(0);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -171,17 +156,17 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   static_assert(sizeof(fcr::Vector3) == 3 * sizeof(double), "Vector3 is 3 packed doubles");
   static_assert(sizeof(fcr::OrientedBox) == BoxComponents * sizeof(double),
     "OrientedBox is center, column-major axes, half extents: 15 packed doubles");
-  auto area = Make<vtkDoubleArray>(AreaName, 1, n);
-  auto normalSum = Make<vtkDoubleArray>(NormalSumName, 3, n);
-  auto centroid = Make<vtkDoubleArray>(CentroidName, 3, n);
-  auto box = Make<vtkDoubleArray>(BoxName, BoxComponents, n);
-  auto cost = Make<vtkDoubleArray>(MergeCostName, 1, n);
+  auto area = vtkLargeArray::New<vtkDoubleArray>(AreaName, 1, n);
+  auto normalSum = vtkLargeArray::New<vtkDoubleArray>(NormalSumName, 3, n);
+  auto centroid = vtkLargeArray::New<vtkDoubleArray>(CentroidName, 3, n);
+  auto box = vtkLargeArray::New<vtkDoubleArray>(BoxName, BoxComponents, n);
+  auto cost = vtkLargeArray::New<vtkDoubleArray>(MergeCostName, 1, n);
   std::memcpy(area->GetPointer(0), tree.Area.data(), n * sizeof(double));
   std::memcpy(normalSum->GetPointer(0), tree.NormalSum.data(), n * sizeof(fcr::Vector3));
   std::memcpy(centroid->GetPointer(0), tree.Centroid.data(), n * sizeof(fcr::Vector3));
   std::memcpy(box->GetPointer(0), tree.Box.data(), n * sizeof(fcr::OrientedBox));
   std::memcpy(cost->GetPointer(0), tree.MergeCost.data(), n * sizeof(double));
-  auto order = Make<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount);
+  auto order = vtkLargeArray::New<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount);
   std::copy(tree.FaceOrder.begin(), tree.FaceOrder.end(), order->GetPointer(0));
 
   for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ version, mesh, topology, order,
@@ -204,7 +189,7 @@ void Remove(vtkFieldData* fd)
   }
 }
 
-bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemText)
+bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemText, fcr::DecodedGeometry keep)
 {
   std::ostringstream problem;
   auto fail = [&]() {
@@ -256,7 +241,7 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
     }
     *real.Values = { array->GetPointer(0), static_cast<std::size_t>(array->GetNumberOfValues()) };
   }
-  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree);
+  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree, keep);
   if (!invalid.empty())
   {
     problem << invalid;
@@ -268,12 +253,15 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
 bool DecodeForMesh(
   vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
 {
-  return Decode(fd, tree, problemText) && CheckForMesh(mesh, tree, problemText);
+  return Decode(fd, tree, problemText) && CheckForMesh(fd, mesh, tree, problemText);
 }
 
-bool CheckForMesh(const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
+bool CheckForMesh(vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
 {
-  const std::string problem = fcr::CheckFaceClusterTreeMesh(tree, mesh);
+  // A tree decoded for solving has no boxes of its own: Decode checked the array's shape.
+  vtkDoubleArray* boxes = tree.Box.empty() ? vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(BoxName)) : nullptr;
+  const std::string problem = fcr::CheckFaceClusterTreeMesh(
+    tree, mesh, boxes ? reinterpret_cast<const fcr::OrientedBox*>(boxes->GetPointer(0)) : nullptr);
   if (!problem.empty())
   {
     problemText = problem + "; rebuild it with vtkFaceClusterHierarchy";

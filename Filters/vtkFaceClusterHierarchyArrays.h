@@ -10,6 +10,7 @@
 #define vtkFaceClusterHierarchyArrays_h
 
 #include "FaceClusterTree.h"
+#include "FaceClusterTreeDecoding.h" // for fcr::DecodedGeometry
 
 #include <string>
 
@@ -38,16 +39,20 @@ void Remove(vtkFieldData* fieldData);
 
 /// Restores the tree. Returns false and says why when an array is missing, of the wrong
 /// version or size, or the structure is inconsistent.
-bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& problem);
+/// `keep`: what of the arrays the tree gets (FaceClusterTreeDecoding.h); all are checked.
+bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& problem,
+  fcr::DecodedGeometry keep = fcr::DecodedGeometry::All);
 
 /// Decode, then check that the hierarchy was built for `mesh` (face count and checksum of
 /// points and triangles): a hierarchy that rode along while the mesh was edited is refused.
 bool DecodeForMesh(vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree,
   std::string& problem);
 
-/// The second half of DecodeForMesh, for a tree already decoded: false (the tree emptied, the
-/// reason in `problem`) when it was not built for `mesh` or its leaves were edited.
-bool CheckForMesh(const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problem);
+/// The second half of DecodeForMesh, for a tree already decoded from `fieldData` (in either
+/// way): false (the tree emptied, the reason in `problem`) when it was not built for `mesh` or
+/// its leaves were edited.
+bool CheckForMesh(
+  vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problem);
 }
 
 #endif

@@ -1,10 +1,12 @@
 #include "vtkVectorRadiositySolve.h"
 
 #include "vtkFaceClusterHierarchyArrays.h"
+#include "vtkLargeArray.h"
 #include "vtkPolyDataTriangles.h"
 #include "vtkRadiosityArrays.h"
 
 #include "EmbreeRayCaster.h"
+#include "ParallelFor.h"
 #include "ProgressiveRadiosity.h"
 #include "RadiositySolver.h"
 #include "SingleFaceForest.h"
@@ -219,49 +221,43 @@ void RemoveSolveArrays(vtkPolyData* output)
 
 /// Output port 1: the leaves' geometry, one triangle per input face under a cluster or face
 /// leaf (on the mesh's own points) and per sub-face leaf (on three points of its own). Back-side
-/// cells are wound the other way so their normals point to the side they stand for.
-void BuildElementsOutput(const fcr::RadiositySolver& solver, const fcr::TriangleMesh& mesh, vtkPolyData* output)
+/// cells are wound the other way so their normals point to the side they stand for. One cell
+/// per face at a fine mesh: the cells are written in parallel, each leaf's at the place a count
+/// gave it (the same output for any number of threads), into huge-page arrays.
+void BuildElementsOutput(
+  const fcr::RadiositySolver& solver, const fcr::TriangleMesh& mesh, unsigned threads, vtkPolyData* output)
 {
   const fcr::TransportElements& elements = solver.Elements();
-  vtkIdType cells = 0, subFaces = 0;
+  // The leaves in element order, with the first cell and (for sub-faces) first own point of each.
+  std::vector<fcr::Index> leaves;
+  std::vector<vtkIdType> firstCell(1, 0), firstPoint(1, static_cast<vtkIdType>(mesh.Points.size()));
   for (fcr::Index e = 0; e < elements.Count(); ++e)
   {
     const fcr::TransportElement& element = elements[e];
     if (element.IsLeaf())
     {
       const bool subFace = element.Kind == fcr::ElementKind::SubFace;
-      cells += subFace ? 1 : element.End - element.Begin;
-      subFaces += subFace ? 1 : 0;
+      leaves.push_back(e);
+      firstCell.push_back(firstCell.back() + (subFace ? 1 : element.End - element.Begin));
+      firstPoint.push_back(firstPoint.back() + (subFace ? 3 : 0));
     }
   }
+  const vtkIdType cells = firstCell.back();
   const vtkIdType meshPoints = static_cast<vtkIdType>(mesh.Points.size());
-  vtkNew<vtkDoubleArray> xyz;
-  xyz->SetNumberOfComponents(3);
-  xyz->SetNumberOfTuples(meshPoints + 3 * subFaces);
-  std::memcpy(xyz->GetPointer(0), mesh.Points.data(), mesh.Points.size() * sizeof(fcr::Vector3));
-  vtkNew<vtkIdTypeArray> connectivity, offsets, ids, faceIds, links;
-  vtkNew<vtkIntArray> levels, kinds, sides;
-  vtkNew<vtkDoubleArray> radiosity;
-  connectivity->SetNumberOfTuples(3 * cells);
-  offsets->SetNumberOfTuples(cells + 1);
-  ids->SetName("ElementId");
-  faceIds->SetName("FaceId");
-  links->SetName("ElementLinks");
-  levels->SetName("ElementLevel");
-  kinds->SetName("ElementKind");
-  sides->SetName("ElementSide");
-  radiosity->SetName(vtkVectorRadiositySolve::RadiosityArrayName());
-  radiosity->SetNumberOfComponents(3);
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, faceIds, links, levels, kinds, sides, radiosity })
-  {
-    array->SetNumberOfTuples(cells);
-  }
+  auto xyz = vtkLargeArray::New<vtkDoubleArray>(nullptr, 3, firstPoint.back());
+  auto connectivity = vtkLargeArray::New<vtkIdTypeArray>(nullptr, 1, 3 * cells);
+  auto offsets = vtkLargeArray::New<vtkIdTypeArray>(nullptr, 1, cells + 1);
+  auto ids = vtkLargeArray::New<vtkIdTypeArray>("ElementId", 1, cells);
+  auto faceIds = vtkLargeArray::New<vtkIdTypeArray>("FaceId", 1, cells);
+  auto links = vtkLargeArray::New<vtkIdTypeArray>("ElementLinks", 1, cells);
+  auto levels = vtkLargeArray::New<vtkIntArray>("ElementLevel", 1, cells);
+  auto kinds = vtkLargeArray::New<vtkIntArray>("ElementKind", 1, cells);
+  auto sides = vtkLargeArray::New<vtkIntArray>("ElementSide", 1, cells);
+  auto radiosity = vtkLargeArray::New<vtkDoubleArray>(vtkVectorRadiositySolve::RadiosityArrayName(), 3, cells);
 
+  fcr::Vector3* points = reinterpret_cast<fcr::Vector3*>(xyz->GetPointer(0));
   vtkIdType* cellPoints = connectivity->GetPointer(0);
-  fcr::Vector3* newPoints = reinterpret_cast<fcr::Vector3*>(xyz->GetPointer(0)) + meshPoints;
-  vtkIdType nextPoint = meshPoints;
-  vtkIdType cell = 0;
-  auto addCell = [&](fcr::Index e, fcr::Index face, const vtkIdType (&corners)[3], const fcr::Vector3& b) {
+  auto addCell = [&](vtkIdType cell, fcr::Index e, fcr::Index face, const vtkIdType (&corners)[3], const fcr::Vector3& b) {
     const fcr::TransportElement& element = elements[e];
     const bool back = element.Side < 0;
     cellPoints[3 * cell + 0] = corners[0];
@@ -275,41 +271,48 @@ void BuildElementsOutput(const fcr::RadiositySolver& solver, const fcr::Triangle
     kinds->SetValue(cell, static_cast<int>(element.Kind));
     sides->SetValue(cell, element.Side);
     radiosity->SetTypedTuple(cell, b.data());
-    ++cell;
   };
-  for (fcr::Index e = 0; e < elements.Count(); ++e)
-  {
-    const fcr::TransportElement& element = elements[e];
-    if (!element.IsLeaf())
-    {
-      continue;
-    }
-    if (element.Kind == fcr::ElementKind::SubFace)
-    {
-      const std::array<fcr::Vector3, 3> corners = elements.Corners(e);
-      const vtkIdType own[3] = { nextPoint, nextPoint + 1, nextPoint + 2 };
-      std::copy(corners.begin(), corners.end(), newPoints + (nextPoint - meshPoints));
-      nextPoint += 3;
-      // After the last push-pull a leaf's scalar power is its area times its radiosity.
-      addCell(e, element.Node, own, element.Area > 0.0 ? fcr::Vector3(element.ScalarPower / element.Area) : element.Emission);
-      continue;
-    }
-    const auto& faceRadiosity = element.Side < 0 ? solver.RadiosityBack : solver.Radiosity;
-    for (fcr::Index s = element.Begin; s < element.End; ++s)
-    {
-      const fcr::Index f = elements.Volumes.SolverFaces[s];
-      const fcr::Triangle& t = mesh.Triangles[f];
-      const vtkIdType shared[3] = { t[0], t[1], t[2] };
-      addCell(e, f, shared, faceRadiosity[f]);
-    }
-  }
+  fcr::ParallelFor(
+    meshPoints, [&](std::int64_t begin, std::int64_t end) { std::copy(&mesh.Points[begin], &mesh.Points[0] + end, points + begin); },
+    threads);
+  // Cells [begin, end) of the leaves that hold them.
+  fcr::ParallelFor(
+    cells,
+    [&](std::int64_t begin, std::int64_t end) {
+      std::size_t leaf = std::upper_bound(firstCell.begin(), firstCell.end(), begin) - firstCell.begin() - 1;
+      for (vtkIdType cell = begin; cell < end; ++leaf)
+      {
+        const fcr::Index e = leaves[leaf];
+        const fcr::TransportElement& element = elements[e];
+        if (element.Kind == fcr::ElementKind::SubFace)
+        {
+          const std::array<fcr::Vector3, 3> corners = elements.Corners(e);
+          const vtkIdType own[3] = { firstPoint[leaf], firstPoint[leaf] + 1, firstPoint[leaf] + 2 };
+          std::copy(corners.begin(), corners.end(), points + own[0]);
+          // After the last push-pull a leaf's scalar power is its area times its radiosity.
+          addCell(cell++, e, element.Node, own,
+            element.Area > 0.0 ? fcr::Vector3(element.ScalarPower / element.Area) : element.Emission);
+          continue;
+        }
+        const auto& faceRadiosity = element.Side < 0 ? solver.RadiosityBack : solver.Radiosity;
+        const vtkIdType last = std::min<vtkIdType>(end, firstCell[leaf + 1]);
+        for (; cell < last; ++cell)
+        {
+          const fcr::Index f = elements.Volumes.SolverFaces[element.Begin + (cell - firstCell[leaf])];
+          const fcr::Triangle& t = mesh.Triangles[f];
+          const vtkIdType shared[3] = { t[0], t[1], t[2] };
+          addCell(cell, e, f, shared, faceRadiosity[f]);
+        }
+      }
+    },
+    threads);
   offsets->SetValue(cells, 3 * cells);
 
-  vtkNew<vtkPoints> points;
-  points->SetData(xyz);
+  vtkNew<vtkPoints> pointSet;
+  pointSet->SetData(xyz);
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
-  output->SetPoints(points);
+  output->SetPoints(pointSet);
   output->SetPolys(polys);
   for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, levels, kinds, sides, links, faceIds, radiosity })
   {
@@ -465,11 +468,12 @@ int vtkVectorRadiositySolve::RequestData(
   }
   else
   {
-    bool fits = vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem);
+    bool fits =
+      vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving);
     stages.HierarchyDecode = stages.Lap();
     if (fits)
     {
-      fits = vtkFaceClusterHierarchyArrays::CheckForMesh(mesh, tree, problem);
+      fits = vtkFaceClusterHierarchyArrays::CheckForMesh(input->GetFieldData(), mesh, tree, problem);
       stages.HierarchyMeshCheck = stages.Lap();
     }
     if (!fits)
@@ -528,7 +532,7 @@ int vtkVectorRadiositySolve::RequestData(
     }
     AddSubFaceArrays(solver, output->GetFieldData());
     stages.Output = stages.Lap();
-    BuildElementsOutput(solver, mesh, elementsOutput);
+    BuildElementsOutput(solver, mesh, settings.ThreadCount, elementsOutput);
     stages.ElementOutput = stages.Lap();
     AddStatistics(s, this->Method, output->GetFieldData());
     AddStatistics(stages, output->GetFieldData());

@@ -68,8 +68,8 @@ std::string FaceClusterTree::Validate() const
   const auto sized = [n](std::size_t size) { return static_cast<Index>(size) == n; };
   if (k < 0 || n < k || n > 2 * k || !sized(this->FirstChild.size()) || !sized(this->SecondChild.size()) ||
     !sized(this->FaceBegin.size()) || !sized(this->FaceEnd.size()) || !sized(this->Area.size()) ||
-    !sized(this->NormalSum.size()) || !sized(this->Centroid.size()) || !sized(this->Box.size()) ||
-    !sized(this->MergeCost.size()) || static_cast<Index>(this->FaceOrder.size()) != k)
+    !sized(this->NormalSum.size()) || !sized(this->Centroid.size()) ||
+    !(this->Box.empty() || sized(this->Box.size())) || !(this->MergeCost.empty() || sized(this->MergeCost.size())) || static_cast<Index>(this->FaceOrder.size()) != k)
   {
     problem << "array sizes disagree (" << k << " faces, " << n << " nodes)";
     return problem.str();

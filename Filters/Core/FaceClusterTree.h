@@ -36,7 +36,9 @@ public:
   LargeVector<double> Area;
   LargeVector<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
   LargeVector<Vector3> Centroid;  ///< area-weighted
-  LargeVector<OrientedBox> Box;   ///< contains the node's faces; Axes.col(2) is the fitted normal
+  /// Contains the node's faces; Axes.col(2) is the fitted normal. Empty in a tree decoded for
+  /// solving (DecodedGeometry::ForSolving), as is MergeCost: the solver reads neither.
+  LargeVector<OrientedBox> Box;
   LargeVector<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
 
   /// Faces permuted so that every node owns one contiguous range.
@@ -59,7 +61,8 @@ public:
   /// Resizes all per-node arrays.
   void Resize(Index faceCount, Index nodeCount);
 
-  /// Checks the structure (sizes, ranges, parent/child agreement, permutation). Returns an
+  /// Checks the structure (sizes, ranges, parent/child agreement, permutation; Box and
+  /// MergeCost may be empty). Returns an
   /// empty string when consistent, else what is wrong.
   std::string Validate() const;
 };

@@ -1,5 +1,7 @@
 #include "FaceClusterTreeDecoding.h"
 
+#include "ParallelFor.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -79,24 +81,60 @@ std::string SizeProblem(const char* name, std::size_t values, std::size_t expect
   return problem.str();
 }
 
+/// Counts of nodes failing each check, summed over threads: the same for any thread count.
+template <int Checks>
+struct Counts
+{
+  Index Of[Checks] = {};
+};
+
+/// body(node, counts) over [begin, n) on all hardware threads; the summed counts.
+template <int Checks, typename Body>
+Counts<Checks> CountOver(Index begin, Index n, const Body& body)
+{
+  const Index items = std::max<Index>(0, n - begin);
+  const Index threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<Counts<Checks>> chunks(std::clamp<Index>(items / 16384, 1, threads));
+  std::vector<std::int64_t> chunkBegins(chunks.size());
+  const std::int64_t size = (items + static_cast<std::int64_t>(chunks.size()) - 1) / static_cast<std::int64_t>(chunks.size());
+  ParallelFor(static_cast<std::int64_t>(chunks.size()), [&](std::int64_t first, std::int64_t last) {
+    for (std::int64_t c = first; c < last; ++c)
+    {
+      for (Index node = begin + c * size; node < std::min<Index>(n, begin + (c + 1) * size); ++node)
+      {
+        body(node, chunks[c].Of);
+      }
+    }
+  }, 0, 1);
+  Counts<Checks> total;
+  for (const Counts<Checks>& chunk : chunks)
+  {
+    for (int i = 0; i < Checks; ++i)
+    {
+      total.Of[i] += chunk.Of[i];
+    }
+  }
+  return total;
+}
+
 /// Geometry of a structurally valid tree that does not add up, with counts; empty if none.
-std::string CheckGeometry(const FaceClusterTree& tree)
+std::string CheckGeometry(const FaceClusterTree& tree, const OrientedBox* boxes)
 {
   const Index n = tree.NodeCount();
-  Index nonFinite = 0, negativeArea = 0, badAxes = 0, badArea = 0, badNormalSum = 0, badCentroid = 0, badBox = 0;
-  for (Index node = 0; node < n; ++node)
-  {
-    const OrientedBox& box = tree.Box[node];
+  enum { NonFinite, NegativeArea, BadAxes };
+  const Counts<3> values = CountOver<3>(0, n, [&](Index node, Index* count) {
+    const OrientedBox& box = boxes[node];
     if (!std::isfinite(tree.Area[node]) || !Finite(tree.NormalSum[node]) || !Finite(tree.Centroid[node]) ||
       !Finite(box.Center) || !box.Axes.allFinite() || !Finite(box.HalfExtents))
     {
-      ++nonFinite;
-      continue;
+      ++count[NonFinite];
+      return;
     }
-    negativeArea += tree.Area[node] < 0.0 || (box.HalfExtents.array() < 0.0).any() ? 1 : 0;
+    count[NegativeArea] += tree.Area[node] < 0.0 || (box.HalfExtents.array() < 0.0).any() ? 1 : 0;
     const double orthonormality = (box.Axes.transpose() * box.Axes - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    badAxes += orthonormality > 1e-6 ? 1 : 0;
-  }
+    count[BadAxes] += orthonormality > 1e-6 ? 1 : 0;
+  });
+  const Index nonFinite = values.Of[NonFinite], negativeArea = values.Of[NegativeArea], badAxes = values.Of[BadAxes];
   Tally tally(n);
   tally.Add("nodes have a NaN or infinite value", nonFinite);
   tally.Add("nodes have a negative area or box extent", negativeArea);
@@ -105,28 +143,28 @@ std::string CheckGeometry(const FaceClusterTree& tree)
   {
     return tally.str(); // the sums below would compare garbage
   }
-  for (Index node = tree.FaceCount; node < n; ++node)
-  {
+  enum { BadArea, BadNormalSum, BadCentroid, BadBox };
+  const Counts<4> sums = CountOver<4>(tree.FaceCount, n, [&](Index node, Index* count) {
     const Index a = tree.FirstChild[node];
     const Index b = tree.SecondChild[node];
     const double childArea = tree.Area[a] + tree.Area[b];
     const double areaTolerance = RelativeTolerance * childArea + std::numeric_limits<double>::min();
-    badArea += std::abs(tree.Area[node] - childArea) > areaTolerance ? 1 : 0;
-    badNormalSum +=
+    count[BadArea] += std::abs(tree.Area[node] - childArea) > areaTolerance ? 1 : 0;
+    count[BadNormalSum] +=
       (tree.NormalSum[node] - tree.NormalSum[a] - tree.NormalSum[b]).cwiseAbs().maxCoeff() > areaTolerance ? 1 : 0;
     const Vector3 centroid = childArea > 0.0
       ? Vector3((tree.Area[a] * tree.Centroid[a] + tree.Area[b] * tree.Centroid[b]) / childArea)
       : Vector3(0.5 * (tree.Centroid[a] + tree.Centroid[b]));
     const double lengthTolerance = RelativeTolerance *
-        (Scale(tree.Box[node]) + Scale(tree.Box[a]) + Scale(tree.Box[b]) +
+        (Scale(boxes[node]) + Scale(boxes[a]) + Scale(boxes[b]) +
           tree.Centroid[a].cwiseAbs().maxCoeff() + tree.Centroid[b].cwiseAbs().maxCoeff()) +
       std::numeric_limits<double>::min();
-    badCentroid += (tree.Centroid[node] - centroid).cwiseAbs().maxCoeff() > lengthTolerance ? 1 : 0;
-    badBox += BoxInside(tree.Box[a], tree.Box[node], lengthTolerance) &&
-        BoxInside(tree.Box[b], tree.Box[node], lengthTolerance)
-      ? 0
-      : 1;
-  }
+    count[BadCentroid] += (tree.Centroid[node] - centroid).cwiseAbs().maxCoeff() > lengthTolerance ? 1 : 0;
+    count[BadBox] +=
+      BoxInside(boxes[a], boxes[node], lengthTolerance) && BoxInside(boxes[b], boxes[node], lengthTolerance) ? 0 : 1;
+  });
+  const Index badArea = sums.Of[BadArea], badNormalSum = sums.Of[BadNormalSum], badCentroid = sums.Of[BadCentroid],
+              badBox = sums.Of[BadBox];
   tally.Add("nodes have an area that is not the sum of their children's", badArea);
   tally.Add("nodes have a normal sum that is not the sum of their children's", badNormalSum);
   tally.Add("nodes have a centroid that is not their children's", badCentroid);
@@ -135,7 +173,14 @@ std::string CheckGeometry(const FaceClusterTree& tree)
 }
 } // namespace
 
-std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree)
+const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays)
+{
+  static_assert(sizeof(OrientedBox) == BoxComponents * sizeof(double),
+    "OrientedBox is center, column-major axes, half extents: 15 packed doubles");
+  return arrays.Box.Size > 0 ? reinterpret_cast<const OrientedBox*>(arrays.Box.Data) : nullptr;
+}
+
+std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep)
 {
   tree = FaceClusterTree();
   std::ostringstream problem;
@@ -177,40 +222,50 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
     }
   }
 
-  tree.Resize(static_cast<Index>(k), static_cast<Index>(n));
+  // Each array copied as it lies in one pass (no zeroing first): at a million faces these are
+  // hundreds of MB of fresh pages, whose first touch is most of the decoding's time.
+  tree.FaceCount = static_cast<Index>(k);
   tree.MeshChecksum = arrays.MeshChecksum;
+  LargeVector<Index>* topology[TopologyComponents] = { &tree.Parent, &tree.FirstChild, &tree.SecondChild,
+    &tree.FaceBegin, &tree.FaceEnd };
+  for (LargeVector<Index>* column : topology)
+  {
+    column->resize(n);
+  }
   const std::int64_t* t = arrays.Topology.Data;
+  ParallelFor(static_cast<std::int64_t>(n), [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      for (int c = 0; c < TopologyComponents; ++c)
+      {
+        (*topology[c])[i] = t[TopologyComponents * i + c];
+      }
+    }
+  });
   for (std::size_t i = 0; i < n; ++i)
   {
-    tree.Parent[i] = t[5 * i + 0];
-    tree.FirstChild[i] = t[5 * i + 1];
-    tree.SecondChild[i] = t[5 * i + 2];
-    tree.FaceBegin[i] = t[5 * i + 3];
-    tree.FaceEnd[i] = t[5 * i + 4];
     if (tree.Parent[i] == -1)
     {
       tree.Roots.push_back(static_cast<Index>(i));
     }
   }
   static_assert(sizeof(Vector3) == 3 * sizeof(double), "Vector3 is 3 packed doubles");
-  static_assert(sizeof(OrientedBox) == BoxComponents * sizeof(double),
-    "OrientedBox is center, column-major axes, half extents: 15 packed doubles");
-  if (n > 0)
+  const auto* normalSums = reinterpret_cast<const Vector3*>(arrays.NormalSum.Data);
+  const auto* centroids = reinterpret_cast<const Vector3*>(arrays.Centroid.Data);
+  tree.Area.assign(arrays.Area.Data, arrays.Area.Data + n);
+  tree.NormalSum.assign(normalSums, normalSums + n);
+  tree.Centroid.assign(centroids, centroids + n);
+  tree.FaceOrder.assign(arrays.FaceOrder.Data, arrays.FaceOrder.Data + k);
+  const OrientedBox* boxes = BoxesOf(arrays);
+  if (keep == DecodedGeometry::All)
   {
-    std::memcpy(tree.Area.data(), arrays.Area.Data, n * sizeof(double));
-    std::memcpy(tree.NormalSum.data(), arrays.NormalSum.Data, n * sizeof(Vector3));
-    std::memcpy(tree.Centroid.data(), arrays.Centroid.Data, n * sizeof(Vector3));
-    std::memcpy(tree.Box.data(), arrays.Box.Data, n * sizeof(OrientedBox));
-    std::memcpy(tree.MergeCost.data(), arrays.MergeCost.Data, n * sizeof(double));
-  }
-  if (k > 0)
-  {
-    std::copy(arrays.FaceOrder.Data, arrays.FaceOrder.Data + k, tree.FaceOrder.begin());
+    tree.Box.assign(boxes, boxes + n);
+    tree.MergeCost.assign(arrays.MergeCost.Data, arrays.MergeCost.Data + n);
   }
   std::string inconsistent = tree.Validate();
   if (inconsistent.empty())
   {
-    inconsistent = CheckGeometry(tree);
+    inconsistent = CheckGeometry(tree, boxes);
   }
   if (!inconsistent.empty())
   {
@@ -220,8 +275,9 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
   return std::string();
 }
 
-std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh)
+std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh, const OrientedBox* boxes)
 {
+  boxes = boxes ? boxes : tree.Box.data();
   std::ostringstream problem;
   if (tree.FaceCount != mesh.FaceCount())
   {
@@ -237,9 +293,7 @@ std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const Triangle
     return problem.str();
   }
   // The checksum covers the mesh, not the hierarchy: an edited leaf would pass it.
-  Index badLeaves = 0;
-  for (Index f = 0; f < mesh.FaceCount(); ++f)
-  {
+  const Index badLeaves = CountOver<1>(0, mesh.FaceCount(), [&](Index f, Index* count) {
     const Triangle& t = mesh.Triangles[f];
     const Vector3& a = mesh.Points[t[0]];
     const Vector3& b = mesh.Points[t[1]];
@@ -247,15 +301,15 @@ std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const Triangle
     const Vector3 halfAreaNormal = 0.5 * (b - a).cross(c - a);
     const double extent = (b - a).cwiseAbs().maxCoeff() + (c - a).cwiseAbs().maxCoeff();
     const double areaTolerance = RelativeTolerance * extent * extent + std::numeric_limits<double>::min();
-    const double lengthTolerance = RelativeTolerance * (Scale(tree.Box[f]) + a.cwiseAbs().maxCoeff() + extent) +
+    const double lengthTolerance = RelativeTolerance * (Scale(boxes[f]) + a.cwiseAbs().maxCoeff() + extent) +
       std::numeric_limits<double>::min();
     const bool fits = std::abs(tree.Area[f] - halfAreaNormal.norm()) <= areaTolerance &&
       (tree.NormalSum[f] - halfAreaNormal).cwiseAbs().maxCoeff() <= areaTolerance &&
       (tree.Centroid[f] - (a + b + c) / 3.0).cwiseAbs().maxCoeff() <= lengthTolerance &&
-      tree.Box[f].Contains(a, lengthTolerance) && tree.Box[f].Contains(b, lengthTolerance) &&
-      tree.Box[f].Contains(c, lengthTolerance);
-    badLeaves += fits ? 0 : 1;
-  }
+      boxes[f].Contains(a, lengthTolerance) && boxes[f].Contains(b, lengthTolerance) &&
+      boxes[f].Contains(c, lengthTolerance);
+    count[0] += fits ? 0 : 1;
+  }).Of[0];
   if (badLeaves > 0)
   {
     problem << "the hierarchy arrays were edited: " << badLeaves << " of " << mesh.FaceCount()

@@ -40,14 +40,30 @@ struct FaceClusterTreeArrays
 constexpr int TopologyComponents = 5;
 constexpr int BoxComponents = 15;
 
+/// What DecodeFaceClusterTree copies into the tree. The radiosity solver reads neither the
+/// boxes nor the merge costs (128 of the 288 bytes of a node): ForSolving checks them in
+/// `arrays` as All does, but leaves tree.Box and tree.MergeCost empty.
+enum class DecodedGeometry
+{
+  All,
+  ForSolving
+};
+
 /// Restores `tree` from `arrays`. Returns an empty string on success; otherwise what is wrong
 /// (sizes, version, structure, or geometry that does not add up: a non-finite value, a
 /// negative area, a node's area, normal sum or centroid not its children's, axes that are not
 /// orthonormal, a box that does not contain its children's) and leaves `tree` empty.
-std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree);
+/// The checks run on all hardware threads; what they find does not depend on how many.
+std::string DecodeFaceClusterTree(
+  const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep = DecodedGeometry::All);
 
 /// Checks a decoded tree against the mesh it claims to belong to: face count, checksum, and
-/// every leaf's area, centroid and box against its triangle. Empty when it fits.
-std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh);
+/// every leaf's area, centroid and box against its triangle. Empty when it fits. `boxes`: the
+/// nodes' boxes (at least the leaves'), when the tree was decoded ForSolving; else tree.Box.
+std::string CheckFaceClusterTreeMesh(
+  const FaceClusterTree& tree, const TriangleMesh& mesh, const OrientedBox* boxes = nullptr);
+
+/// `arrays`' boxes as the tree holds them (the same 15 packed doubles); null when there are none.
+const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays);
 
 } // namespace fcr

@@ -70,6 +70,9 @@ std::string Decoded(Flat& flat)
   FaceClusterTree tree;
   const std::string problem = DecodeFaceClusterTree(flat.View(), tree);
   EXPECT_EQ(problem.empty(), tree.NodeCount() > 0 || flat.Arrays.FaceCount == 0) << "the tree is emptied on refusal";
+  FaceClusterTree solving;
+  EXPECT_EQ(DecodeFaceClusterTree(flat.View(), solving, DecodedGeometry::ForSolving), problem)
+    << "decoding for solving checks the same arrays in the same way";
   return problem;
 }
 
@@ -175,6 +178,66 @@ TEST_F(FaceClusterTreeDecoding, EditedGeometryIsRefusedWithACount)
   flat = Flat(this->Tree);
   flat.Centroid[3 * 190] += 0.25;
   EXPECT_TRUE(Has(Decoded(flat), "nodes have a centroid that is not their children's"));
+}
+
+TEST_F(FaceClusterTreeDecoding, ForSolvingKeepsWhatTheSolverReads)
+{
+  FaceClusterTree decoded;
+  ASSERT_EQ(DecodeFaceClusterTree(this->Arrays.View(), decoded, DecodedGeometry::ForSolving), "");
+  EXPECT_TRUE(decoded.Box.empty());
+  EXPECT_TRUE(decoded.MergeCost.empty());
+  EXPECT_EQ(decoded.Validate(), "");
+  for (const auto& [kept, built] : { std::pair(&decoded.Parent, &this->Tree.Parent),
+         std::pair(&decoded.FirstChild, &this->Tree.FirstChild), std::pair(&decoded.SecondChild, &this->Tree.SecondChild),
+         std::pair(&decoded.FaceBegin, &this->Tree.FaceBegin), std::pair(&decoded.FaceEnd, &this->Tree.FaceEnd),
+         std::pair(&decoded.FaceOrder, &this->Tree.FaceOrder) })
+  {
+    EXPECT_EQ(*kept, *built);
+  }
+  EXPECT_EQ(decoded.Roots, this->Tree.Roots);
+  EXPECT_EQ(decoded.Area, this->Tree.Area);
+  EXPECT_EQ(decoded.NormalSum, this->Tree.NormalSum);
+  EXPECT_EQ(decoded.Centroid, this->Tree.Centroid);
+  EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, this->Mesh, BoxesOf(this->Arrays.View())), "");
+
+  // The leaves' boxes are still checked against the mesh, from the arrays.
+  FaceClusterTree edited = this->Tree;
+  edited.Box[9].HalfExtents *= 0.5;
+  Flat flat(edited);
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving), "");
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, this->Mesh, BoxesOf(flat.View())), "1 of 108 leaves do not match"));
+}
+
+// Above 16k nodes the checks run on several threads: the counts are still of all the nodes.
+TEST(FaceClusterTreeDecodingLarge, CountsAreOfAllNodes)
+{
+  const TriangleMesh mesh = fixtures::Grid(120); // 28,800 faces, 57,599 nodes
+  const FaceClusterTree tree = Built(mesh);
+  Flat flat(tree);
+  for (const Index node : { Index(30000), Index(45000), Index(57000) })
+  {
+    flat.Box[15 * node + 12] = -1.0; // a negative half extent
+  }
+  for (const Index leaf : { Index(10), Index(20000), Index(28000) })
+  {
+    flat.Centroid[3 * leaf + 2] += 1.0; // lifted off its face: the leaf and its parent disagree
+  }
+  EXPECT_TRUE(Has(Decoded(flat), "3 of 57599 nodes have a negative area or box extent")) << Decoded(flat);
+  flat = Flat(tree);
+  for (const Index leaf : { Index(10), Index(20000), Index(28000) })
+  {
+    flat.Centroid[3 * leaf + 2] += 1.0;
+  }
+  EXPECT_TRUE(Has(Decoded(flat), "3 of 57599 nodes have a centroid that is not their children's")) << Decoded(flat);
+  FaceClusterTree edited = tree;
+  for (const Index leaf : { Index(10), Index(20000), Index(28000) })
+  {
+    edited.Box[leaf].HalfExtents *= 0.5; // still inside its parent's: only the mesh check tells
+  }
+  flat = Flat(edited);
+  FaceClusterTree decoded;
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving), "");
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, mesh, BoxesOf(flat.View())), "3 of 28800 leaves do not match"));
 }
 
 TEST_F(FaceClusterTreeDecoding, LeavesAreCheckedAgainstTheMesh)

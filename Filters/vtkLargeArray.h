@@ -1,0 +1,34 @@
+/**
+ * @file vtkLargeArray.h
+ * @brief A named VTK array whose memory comes from fcr::AllocateLarge (transparent huge pages).
+ *
+ * Arrays of a value or more per face or node are hundreds of MB at millions of faces; faulting
+ * them in VTK's ordinary 4 KiB pages took 4 s of a 3M-face hierarchy's encoding, and a good
+ * part of a 1M-face solve's output.
+ */
+#ifndef vtkLargeArray_h
+#define vtkLargeArray_h
+
+#include "LargeArray.h"
+
+#include "vtkAbstractArray.h"
+#include "vtkNew.h"
+
+namespace vtkLargeArray
+{
+/// `tuples` tuples of `components` values, not initialised.
+template <typename ArrayT>
+vtkNew<ArrayT> New(const char* name, int components, vtkIdType tuples)
+{
+  using Value = typename ArrayT::ValueType;
+  vtkNew<ArrayT> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  const vtkIdType values = components * tuples;
+  auto* memory = static_cast<Value*>(fcr::AllocateLarge(static_cast<std::size_t>(values) * sizeof(Value)));
+  array->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return array;
+}
+}
+
+#endif
