@@ -12,7 +12,12 @@ its time written apart; Progressive at --progressive-tolerance; VolumeCluster, H
 build has it) every solve runs in its own child process with a --limit seconds time limit: solve
 wall and CPU seconds, peak resident memory of the child (VmHWM) after reading the mesh and after
 the solve (their difference is the solve's own memory), and the solve's statistics (elements,
-links, rays). A method over the limit at one size is not run at larger sizes. Runs shorter than
+links, rays, the solver's phases and the filter's own stages). The filter's wall seconds are
+split into the solve phases (refine, gather, push-pull, post-process: what the paper's figure 7
+plots) and the setup (the solver's setup with the ray scene, and the filter's input, hierarchy
+decoding and checks, and outputs), drawn as lines of their own for FaceCluster; the growth of
+all three is printed. --keep-other-rows keeps the rows of the CSV in --out for the methods and
+sizes not run now. A method over the limit at one size is not run at larger sizes. Runs shorter than
 --single-run-above seconds are repeated --runs times (the median counts). Writes
 cost-against-polygons.csv to --out and cost_against_polygons.png to --out/images, and prints the
 growth of each method's solve time between sizes (Documentation/cost-against-polygons.md quotes a
@@ -36,7 +41,22 @@ from meshes import cell_areas  # noqa: E402 (the tests' helper)
 METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
 STATISTICS = ("Elements", "LeafElements", "Links", "RaysCast", "Shots", "Converged", "UnshotFraction",
               "EmittedPower", "EnergyResidual", "SetupSeconds", "RefineSeconds", "GatherSeconds", "PushPullSeconds",
-              "PostProcessSeconds")
+              "PostProcessSeconds", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
+              "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds")
+# The solve proper (what the paper's figure 7 plots): the solver's phases after its setup.
+SOLVE_PHASES = ("RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds")
+# Work per face around them: the solver's setup (with the ray scene) and the filter's own stages.
+SETUP_STAGES = ("SetupSeconds", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds", "OutputSeconds",
+                "ElementOutputSeconds")
+
+
+def phase_sums(row):
+    """The row's solve seconds and setup seconds (None where the statistics lack a phase:
+    Progressive, or a row measured before the filter timed its own stages)."""
+    def total(names):
+        values = [row.get(name) for name in names]
+        return sum(values) if all(isinstance(v, (int, float)) for v in values) else None
+    return dict(solve_seconds=total(SOLVE_PHASES), setup_seconds=total(SETUP_STAGES))
 
 
 def numbers(text, kind=float):
@@ -258,6 +278,10 @@ def measure(method_name, method, mesh_path, settings, args):
         answers.append(answer)
     row = {key: statistics.median(a[key] for a in answers) for key in ("seconds", "cpu_seconds", "load_mib", "peak_mib")}
     row.update({name: answers[-1][name] for name in STATISTICS})
+    sums = [phase_sums(a) for a in answers]
+    for key in ("solve_seconds", "setup_seconds"):
+        values = [s[key] for s in sums if s[key] is not None]
+        row[key] = statistics.median(values) if len(values) == len(sums) else None
     row["runs"] = len(answers)
     return row
 
@@ -298,9 +322,9 @@ def chart(rows, path, title, limit):
         if not points and not over:
             continue
         x = [r["triangles"] for r in points]
-        axes[0].plot(x, [r["seconds"] for r in points], marker=marker, color=colour, label=f"{method} solve")
+        axes[0].plot(x, [r["seconds"] for r in points], marker=marker, color=colour, label=f"{method} filter, total")
         axes[0].plot(x, [r["cpu_seconds"] for r in points], marker=marker, color=colour, linestyle=":", alpha=0.6,
-                     label=f"{method} solve, CPU seconds (all threads)")
+                     label=f"{method} filter, CPU seconds (all threads)")
         axes[1].plot(x, [r["solve_mib"] for r in points], marker=marker, color=colour,
                      label=f"{method} solve's own memory")
         axes[1].plot(x, [r["peak_mib"] for r in points], marker=marker, color=colour, linestyle=":", alpha=0.6,
@@ -308,6 +332,13 @@ def chart(rows, path, title, limit):
         if method == "FaceCluster":
             axes[0].plot(x, [r["hierarchy_seconds"] for r in points], marker=marker, color=colour, linestyle="--",
                          fillstyle="none", label="FaceCluster hierarchy (once per model)")
+            solved = [r for r in points if r.get("solve_seconds") is not None]
+            if solved:
+                axes[0].plot([r["triangles"] for r in solved], [r["solve_seconds"] for r in solved], marker="D",
+                             color="tab:purple", label="FaceCluster solve phases (refine, gather, push-pull, post)")
+                axes[0].plot([r["triangles"] for r in solved], [r["setup_seconds"] for r in solved], marker="v",
+                             color="tab:purple", linestyle="--", fillstyle="none", alpha=0.8,
+                             label="FaceCluster setup and the filter's own stages")
         for r in over:
             axes[0].plot([r["triangles"]], [limit], marker="x", color=colour, markersize=10, linestyle="none",
                          label=f"{method} over {limit / 60:g} min")
@@ -351,6 +382,9 @@ def growth_table(rows):
                 cells.append("not run")
             elif r["status"] != "ok":
                 cells.append(r["status"])
+            elif r.get("solve_seconds") is not None:
+                cells.append(f"{r['seconds']:.3g} s (solve {r['solve_seconds']:.3g}, setup {r['setup_seconds']:.3g}), "
+                             f"{r['solve_mib']:.0f} MiB")
             else:
                 cells.append(f"{r['seconds']:.3g} s, {r['solve_mib']:.0f} MiB")
         lines.append(f"| {method} | " + " | ".join(cells) + " |")
@@ -363,11 +397,15 @@ def growth(rows, small, large):
     for method in METHOD_NAMES:
         done = {r["size"]: r for r in rows if r["method"] == method and r["status"] == "ok"}
         if small in done and large in done:
-            ratio = done[large]["seconds"] / done[small]["seconds"]
-            text.append(f"{method}: solve {done[small]['seconds']:.3g} s at {int(done[small]['triangles']):,} -> "
-                        f"{done[large]['seconds']:.3g} s at {int(done[large]['triangles']):,} triangles: {ratio:.2f}x "
-                        f"(CPU {done[large]['cpu_seconds'] / done[small]['cpu_seconds']:.2f}x, memory "
-                        f"{done[large]['solve_mib'] / max(done[small]['solve_mib'], 1e-9):.2f}x)")
+            a, b = done[small], done[large]
+            ratio = b["seconds"] / a["seconds"]
+            text.append(f"{method}: filter total {a['seconds']:.3g} s at {int(a['triangles']):,} -> "
+                        f"{b['seconds']:.3g} s at {int(b['triangles']):,} triangles: {ratio:.2f}x "
+                        f"(CPU {b['cpu_seconds'] / a['cpu_seconds']:.2f}x, memory "
+                        f"{b['solve_mib'] / max(a['solve_mib'], 1e-9):.2f}x)")
+            for key, what in (("solve_seconds", "solve phases"), ("setup_seconds", "setup and filter stages")):
+                if a.get(key) and b.get(key):
+                    text.append(f"{method}: {what} {a[key]:.3g} s -> {b[key]:.3g} s: {b[key] / a[key]:.2f}x")
         elif any(r["method"] == method for r in rows):
             text.append(f"{method}: not finished at both {small:,} and {large:,}")
     return "\n".join(text)
@@ -408,6 +446,9 @@ def main():
     parser.add_argument("--cache", default="cost-against-polygons-cache", help="where the meshes are kept")
     parser.add_argument("--reuse", default="",
                         help="methods whose measurements kept in --cache are reused (e.g. Progressive)")
+    parser.add_argument("--keep-other-rows", action="store_true",
+                        help="keep the rows of --out's CSV for the methods and sizes not run now (each says when it "
+                             "was measured)")
     parser.add_argument("--meshes-only", action="store_true", help="only make (or check) the cached meshes")
     parser.add_argument("--require-all", action="store_true",
                         help="fail unless every size and method was measured (the smoke run)")
@@ -485,15 +526,25 @@ def main():
             else:
                 row.update(answer)
                 row["solve_mib"] = answer["peak_mib"] - answer["load_mib"]
-                print(f"{method_name} at {mesh['triangles']:,}: {answer['seconds']:.3f} s (CPU "
+                split = (f" [solve phases {answer['solve_seconds']:.3f} s, setup and filter stages "
+                         f"{answer['setup_seconds']:.3f} s]" if answer.get("solve_seconds") is not None else "")
+                print(f"{method_name} at {mesh['triangles']:,}: {answer['seconds']:.3f} s{split} (CPU "
                       f"{answer['cpu_seconds']:.3f} s, {answer['runs']} runs), peak {answer['peak_mib']:.0f} MiB, "
                       f"solve's own {row['solve_mib']:.0f} MiB, {answer['Elements']} elements, "
                       f"{answer['Links']} links, {answer['RaysCast']} rays", flush=True)
             rows.append(row)
 
     os.makedirs(args.out, exist_ok=True)
+    if args.keep_other_rows and os.path.isfile(table):
+        run = {(r["size"], r["method"]) for r in rows}
+        kept = [r for r in read_rows(table) if (int(r["size"]), r["method"]) not in run]
+        for r in kept:
+            r["size"], r["triangles"] = int(r["size"]), int(r["triangles"])
+            print(f"{r['method']} at {r['triangles']:,}: kept from {table} (measured {r['measured_at']})")
+        rows = sorted(rows + kept, key=lambda r: (r["size"], list(METHOD_NAMES).index(r["method"])))
     fields = ["scene", "size", "triangles", "power_ratio", "method", "setting", "status", "measured_at", "runs", "seconds",
-              "cpu_seconds", "load_mib", "peak_mib", "solve_mib", "hierarchy_seconds", "hierarchy_peak_mib"]
+              "cpu_seconds", "solve_seconds", "setup_seconds", "load_mib", "peak_mib", "solve_mib", "hierarchy_seconds",
+              "hierarchy_peak_mib"]
     fields += list(STATISTICS)
     with open(table, "w", newline="") as f:
         writer = csv.DictWriter(f, fieldnames=fields)
