@@ -1,14 +1,22 @@
 #include "vtkRadiosityArrays.h"
 
+#include "vtkLargeArray.h"
 #include "vtkSelectedCellArray.h"
+
+#include "ParallelFor.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
+#include "vtkFloatArray.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numeric>
 #include <sstream>
+#include <thread>
+#include <vector>
 
 namespace
 {
@@ -23,26 +31,57 @@ bool ValidEmission(double v)
   return v >= 0.0 && std::isfinite(v);
 }
 
-/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
-/// with a channel that fails `valid`.
-vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
+/// Faces [begin, end) of `get(face, component)` into per-face colours; the number with a
+/// channel that fails `valid`.
+template <typename Get>
+vtkIdType CopyChannels(vtkIdType begin, vtkIdType end, int components, const Get& get,
+  fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
 {
-  const vtkIdType faces = array->GetNumberOfTuples();
-  const int components = array->GetNumberOfComponents();
-  values.resize(faces);
   vtkIdType bad = 0;
-  for (vtkIdType f = 0; f < faces; ++f)
+  for (vtkIdType f = begin; f < end; ++f)
   {
     bool ok = true;
     for (int c = 0; c < 3; ++c)
     {
-      const double v = array->GetComponent(f, components == 3 ? c : 0);
+      const double v = get(f, components == 3 ? c : 0);
       values[f][c] = v;
       ok = ok && valid(v);
     }
     bad += ok ? 0 : 1;
   }
   return bad;
+}
+
+/// Copies a 1- (grey) or 3-component array into per-face colours; returns the number of faces
+/// with a channel that fails `valid`. Float and double arrays (what files and numpy give) are
+/// read through their memory, on all threads; others through GetComponent.
+vtkIdType ReadChannels(vtkDataArray* array, fcr::LargeVector<fcr::Vector3>& values, ChannelCheck valid)
+{
+  const vtkIdType faces = array->GetNumberOfTuples();
+  const int components = array->GetNumberOfComponents();
+  values.resize(faces);
+  auto overMemory = [&](const auto* memory) {
+    std::vector<vtkIdType> bad(std::max(1u, std::thread::hardware_concurrency()), 0);
+    const vtkIdType chunk = (faces + static_cast<vtkIdType>(bad.size()) - 1) / static_cast<vtkIdType>(bad.size());
+    fcr::ParallelFor(static_cast<std::int64_t>(bad.size()), [&](std::int64_t first, std::int64_t last) {
+      for (std::int64_t t = first; t < last; ++t)
+      {
+        bad[t] = CopyChannels(std::min(faces, t * chunk), std::min(faces, (t + 1) * chunk), components,
+          [&](vtkIdType f, int c) { return static_cast<double>(memory[components * f + c]); }, values, valid);
+      }
+    }, 0, faces >= 65536 ? 1 : static_cast<std::int64_t>(bad.size()));
+    return std::accumulate(bad.begin(), bad.end(), vtkIdType(0));
+  };
+  if (auto* floats = vtkFloatArray::SafeDownCast(array))
+  {
+    return overMemory(floats->GetPointer(0));
+  }
+  if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
+  {
+    return overMemory(doubles->GetPointer(0));
+  }
+  return CopyChannels(0, faces, components, [array](vtkIdType f, int c) { return array->GetComponent(f, c); },
+    values, valid);
 }
 } // namespace
 
@@ -116,10 +155,7 @@ bool ReadMaterials(vtkAlgorithm* algorithm, vtkPolyData* input, fcr::SurfaceMate
 
 vtkSmartPointer<vtkDoubleArray> ToCellArray(const char* name, const fcr::LargeVector<fcr::Vector3>& values)
 {
-  auto array = vtkSmartPointer<vtkDoubleArray>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(3);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  vtkSmartPointer<vtkDoubleArray> array = vtkLargeArray::New<vtkDoubleArray>(name, 3, static_cast<vtkIdType>(values.size())).Get();
   if (!values.empty())
   {
     std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(fcr::Vector3));
