@@ -1,5 +1,7 @@
 #include "TransportElements.h"
 
+#include "ParallelFor.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -53,12 +55,14 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
 {
   const Index k = mesh.FaceCount();
   this->FaceNormals.resize(k);
-  for (Index f = 0; f < k; ++f)
-  {
-    const Vector3 n = mesh.DoubleAreaNormal(f);
-    const double length = n.norm();
-    this->FaceNormals[f] = length > 0.0 ? Vector3(n / length) : Vector3::Zero();
-  }
+  ParallelFor(k, [&](std::int64_t begin, std::int64_t end) {
+    for (Index f = begin; f < end; ++f)
+    {
+      const Vector3 n = mesh.DoubleAreaNormal(f);
+      const double length = n.norm();
+      this->FaceNormals[f] = length > 0.0 ? Vector3(n / length) : Vector3::Zero();
+    }
+  });
   const Index solverCount = static_cast<Index>(this->Volumes.SolverFaces.size());
   this->CumulativeArea.assign(solverCount + 1, 0.0);
   this->CumulativeReflectedArea.assign(solverCount + 1, Vector3::Zero());

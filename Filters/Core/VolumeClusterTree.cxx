@@ -1,5 +1,7 @@
 #include "VolumeClusterTree.h"
 
+#include "ParallelFor.h"
+
 #include <algorithm>
 
 namespace fcr
@@ -8,13 +10,15 @@ namespace fcr
 LargeVector<double> VolumeClusterTree::NodeRadii(const TriangleMesh& mesh, const FaceClusterTree& tree)
 {
   LargeVector<double> radius(tree.NodeCount(), 0.0);
-  for (Index f = 0; f < tree.FaceCount; ++f)
-  {
-    for (const Index p : mesh.Triangles[f])
+  ParallelFor(tree.FaceCount, [&](std::int64_t begin, std::int64_t end) {
+    for (Index f = begin; f < end; ++f)
     {
-      radius[f] = std::max(radius[f], (mesh.Points[p] - tree.Centroid[f]).norm());
+      for (const Index p : mesh.Triangles[f])
+      {
+        radius[f] = std::max(radius[f], (mesh.Points[p] - tree.Centroid[f]).norm());
+      }
     }
-  }
+  });
   // Merges are numbered after their children.
   for (Index node = tree.FaceCount; node < tree.NodeCount(); ++node)
   {
