@@ -332,13 +332,14 @@ def chart(rows, path, title, limit):
         if method == "FaceCluster":
             axes[0].plot(x, [r["hierarchy_seconds"] for r in points], marker=marker, color=colour, linestyle="--",
                          fillstyle="none", label="FaceCluster hierarchy (once per model)")
-            solved = [r for r in points if r.get("solve_seconds") is not None]
-            if solved:
-                axes[0].plot([r["triangles"] for r in solved], [r["solve_seconds"] for r in solved], marker="D",
-                             color="tab:purple", label="FaceCluster solve phases (refine, gather, push-pull, post)")
-                axes[0].plot([r["triangles"] for r in solved], [r["setup_seconds"] for r in solved], marker="v",
-                             color="tab:purple", linestyle="--", fillstyle="none", alpha=0.8,
-                             label="FaceCluster setup and the filter's own stages")
+            for key, style, label in (
+                    ("solve_seconds", dict(marker="D"), "FaceCluster solve phases (refine, gather, push-pull, post)"),
+                    ("setup_seconds", dict(marker="v", linestyle="--", fillstyle="none", alpha=0.8),
+                     "FaceCluster setup and the filter's own stages")):
+                timed = [r for r in points if r.get(key) is not None]
+                if timed:
+                    axes[0].plot([r["triangles"] for r in timed], [r[key] for r in timed], color="tab:purple",
+                                 label=label, **style)
         for r in over:
             axes[0].plot([r["triangles"]], [limit], marker="x", color=colour, markersize=10, linestyle="none",
                          label=f"{method} over {limit / 60:g} min")
@@ -382,11 +383,10 @@ def growth_table(rows):
                 cells.append("not run")
             elif r["status"] != "ok":
                 cells.append(r["status"])
-            elif r.get("solve_seconds") is not None:
-                cells.append(f"{r['seconds']:.3g} s (solve {r['solve_seconds']:.3g}, setup {r['setup_seconds']:.3g}), "
-                             f"{r['solve_mib']:.0f} MiB")
             else:
-                cells.append(f"{r['seconds']:.3g} s, {r['solve_mib']:.0f} MiB")
+                split = ", ".join(f"{what} {r[key]:.3g}" for key, what in (("solve_seconds", "solve"), ("setup_seconds", "setup"))
+                                  if r.get(key) is not None)
+                cells.append(f"{r['seconds']:.3g} s{f' ({split})' if split else ''}, {r['solve_mib']:.0f} MiB")
         lines.append(f"| {method} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
@@ -526,8 +526,9 @@ def main():
             else:
                 row.update(answer)
                 row["solve_mib"] = answer["peak_mib"] - answer["load_mib"]
-                split = (f" [solve phases {answer['solve_seconds']:.3f} s, setup and filter stages "
-                         f"{answer['setup_seconds']:.3f} s]" if answer.get("solve_seconds") is not None else "")
+                split = "".join(f", {what} {answer[key]:.3f} s" for key, what in
+                                (("solve_seconds", "solve phases"), ("setup_seconds", "setup and filter stages"))
+                                if answer.get(key) is not None)
                 print(f"{method_name} at {mesh['triangles']:,}: {answer['seconds']:.3f} s{split} (CPU "
                       f"{answer['cpu_seconds']:.3f} s, {answer['runs']} runs), peak {answer['peak_mib']:.0f} MiB, "
                       f"solve's own {row['solve_mib']:.0f} MiB, {answer['Elements']} elements, "
