@@ -292,6 +292,10 @@ std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const Triangle
             << ", hierarchy built for " << tree.MeshChecksum << ")";
     return problem.str();
   }
+  if (!boxes && mesh.FaceCount() > 0)
+  {
+    return "the hierarchy was decoded without its boxes, and none were given to check its leaves with";
+  }
   // The checksum covers the mesh, not the hierarchy: an edited leaf would pass it.
   const Index badLeaves = CountOver<1>(0, mesh.FaceCount(), [&](Index f, Index* count) {
     const Triangle& t = mesh.Triangles[f];
