@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 namespace fcr
@@ -95,7 +96,6 @@ Counts<Checks> CountOver(Index begin, Index n, const Body& body)
   const Index items = std::max<Index>(0, n - begin);
   const Index threads = std::max(1u, std::thread::hardware_concurrency());
   std::vector<Counts<Checks>> chunks(std::clamp<Index>(items / 16384, 1, threads));
-  std::vector<std::int64_t> chunkBegins(chunks.size());
   const std::int64_t size = (items + static_cast<std::int64_t>(chunks.size()) - 1) / static_cast<std::int64_t>(chunks.size());
   ParallelFor(static_cast<std::int64_t>(chunks.size()), [&](std::int64_t first, std::int64_t last) {
     for (std::int64_t c = first; c < last; ++c)
