@@ -1,10 +1,12 @@
 #include "vtkVectorRadiositySolve.h"
 
 #include "vtkFaceClusterHierarchyArrays.h"
+#include "vtkLargeArray.h"
 #include "vtkPolyDataTriangles.h"
 #include "vtkRadiosityArrays.h"
 
 #include "EmbreeRayCaster.h"
+#include "ParallelFor.h"
 #include "ProgressiveRadiosity.h"
 #include "RadiositySolver.h"
 #include "SingleFaceForest.h"
@@ -84,6 +86,38 @@ void AddStatistics(const fcr::RadiosityStatistics& s, int method, vtkFieldData* 
   AddStatistic<vtkDoubleArray>(fd, "EmittedPower", s.EmittedPower);
   AddStatistic<vtkDoubleArray>(fd, "AbsorbedPower", s.AbsorbedPower);
   AddStatistic<vtkDoubleArray>(fd, "EnergyResidual", s.EnergyResidual);
+}
+
+/// Wall seconds of the filter's own stages around the solver (its phases are timed inside it).
+struct FilterStages
+{
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point Start = Clock::now();
+  Clock::time_point Last = Start;
+  double Input = 0.0, HierarchyDecode = 0.0, HierarchyMeshCheck = 0.0, RayScene = 0.0, Output = 0.0,
+         ElementOutput = 0.0;
+
+  /// Seconds since the last lap (or the start), and starts the next.
+  double Lap()
+  {
+    const Clock::time_point now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - this->Last).count();
+    this->Last = now;
+    return seconds;
+  }
+  double Total() const { return std::chrono::duration<double>(Clock::now() - this->Start).count(); }
+};
+
+/// The filter's stages, next to the solver's phases (Documentation/solver-arrays.md).
+void AddStatistics(const FilterStages& t, vtkFieldData* fd)
+{
+  AddStatistic<vtkDoubleArray>(fd, "InputSeconds", t.Input);
+  AddStatistic<vtkDoubleArray>(fd, "HierarchyDecodeSeconds", t.HierarchyDecode);
+  AddStatistic<vtkDoubleArray>(fd, "HierarchyMeshCheckSeconds", t.HierarchyMeshCheck);
+  AddStatistic<vtkDoubleArray>(fd, "RaySceneSeconds", t.RayScene);
+  AddStatistic<vtkDoubleArray>(fd, "OutputSeconds", t.Output);
+  AddStatistic<vtkDoubleArray>(fd, "ElementOutputSeconds", t.ElementOutput);
+  AddStatistic<vtkDoubleArray>(fd, "FilterSeconds", t.Total());
 }
 
 /// The statistics of a progressive solve: those of the face cluster solve that apply, under the
@@ -187,49 +221,43 @@ void RemoveSolveArrays(vtkPolyData* output)
 
 /// Output port 1: the leaves' geometry, one triangle per input face under a cluster or face
 /// leaf (on the mesh's own points) and per sub-face leaf (on three points of its own). Back-side
-/// cells are wound the other way so their normals point to the side they stand for.
-void BuildElementsOutput(const fcr::RadiositySolver& solver, const fcr::TriangleMesh& mesh, vtkPolyData* output)
+/// cells are wound the other way so their normals point to the side they stand for. One cell
+/// per face at a fine mesh: the cells are written in parallel, each leaf's at the place a count
+/// gave it (the same output for any number of threads), into huge-page arrays.
+void BuildElementsOutput(
+  const fcr::RadiositySolver& solver, const fcr::TriangleMesh& mesh, unsigned threads, vtkPolyData* output)
 {
   const fcr::TransportElements& elements = solver.Elements();
-  vtkIdType cells = 0, subFaces = 0;
+  // The leaves in element order, with the first cell and (for sub-faces) first own point of each.
+  std::vector<fcr::Index> leaves;
+  std::vector<vtkIdType> firstCell(1, 0), firstPoint(1, static_cast<vtkIdType>(mesh.Points.size()));
   for (fcr::Index e = 0; e < elements.Count(); ++e)
   {
     const fcr::TransportElement& element = elements[e];
     if (element.IsLeaf())
     {
       const bool subFace = element.Kind == fcr::ElementKind::SubFace;
-      cells += subFace ? 1 : element.End - element.Begin;
-      subFaces += subFace ? 1 : 0;
+      leaves.push_back(e);
+      firstCell.push_back(firstCell.back() + (subFace ? 1 : element.End - element.Begin));
+      firstPoint.push_back(firstPoint.back() + (subFace ? 3 : 0));
     }
   }
+  const vtkIdType cells = firstCell.back();
   const vtkIdType meshPoints = static_cast<vtkIdType>(mesh.Points.size());
-  vtkNew<vtkDoubleArray> xyz;
-  xyz->SetNumberOfComponents(3);
-  xyz->SetNumberOfTuples(meshPoints + 3 * subFaces);
-  std::memcpy(xyz->GetPointer(0), mesh.Points.data(), mesh.Points.size() * sizeof(fcr::Vector3));
-  vtkNew<vtkIdTypeArray> connectivity, offsets, ids, faceIds, links;
-  vtkNew<vtkIntArray> levels, kinds, sides;
-  vtkNew<vtkDoubleArray> radiosity;
-  connectivity->SetNumberOfTuples(3 * cells);
-  offsets->SetNumberOfTuples(cells + 1);
-  ids->SetName("ElementId");
-  faceIds->SetName("FaceId");
-  links->SetName("ElementLinks");
-  levels->SetName("ElementLevel");
-  kinds->SetName("ElementKind");
-  sides->SetName("ElementSide");
-  radiosity->SetName(vtkVectorRadiositySolve::RadiosityArrayName());
-  radiosity->SetNumberOfComponents(3);
-  for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, faceIds, links, levels, kinds, sides, radiosity })
-  {
-    array->SetNumberOfTuples(cells);
-  }
+  auto xyz = vtkLargeArray::New<vtkDoubleArray>(nullptr, 3, firstPoint.back());
+  auto connectivity = vtkLargeArray::New<vtkIdTypeArray>(nullptr, 1, 3 * cells);
+  auto offsets = vtkLargeArray::New<vtkIdTypeArray>(nullptr, 1, cells + 1);
+  auto ids = vtkLargeArray::New<vtkIdTypeArray>("ElementId", 1, cells);
+  auto faceIds = vtkLargeArray::New<vtkIdTypeArray>("FaceId", 1, cells);
+  auto links = vtkLargeArray::New<vtkIdTypeArray>("ElementLinks", 1, cells);
+  auto levels = vtkLargeArray::New<vtkIntArray>("ElementLevel", 1, cells);
+  auto kinds = vtkLargeArray::New<vtkIntArray>("ElementKind", 1, cells);
+  auto sides = vtkLargeArray::New<vtkIntArray>("ElementSide", 1, cells);
+  auto radiosity = vtkLargeArray::New<vtkDoubleArray>(vtkVectorRadiositySolve::RadiosityArrayName(), 3, cells);
 
+  fcr::Vector3* points = reinterpret_cast<fcr::Vector3*>(xyz->GetPointer(0));
   vtkIdType* cellPoints = connectivity->GetPointer(0);
-  fcr::Vector3* newPoints = reinterpret_cast<fcr::Vector3*>(xyz->GetPointer(0)) + meshPoints;
-  vtkIdType nextPoint = meshPoints;
-  vtkIdType cell = 0;
-  auto addCell = [&](fcr::Index e, fcr::Index face, const vtkIdType (&corners)[3], const fcr::Vector3& b) {
+  auto addCell = [&](vtkIdType cell, fcr::Index e, fcr::Index face, const vtkIdType (&corners)[3], const fcr::Vector3& b) {
     const fcr::TransportElement& element = elements[e];
     const bool back = element.Side < 0;
     cellPoints[3 * cell + 0] = corners[0];
@@ -243,41 +271,48 @@ void BuildElementsOutput(const fcr::RadiositySolver& solver, const fcr::Triangle
     kinds->SetValue(cell, static_cast<int>(element.Kind));
     sides->SetValue(cell, element.Side);
     radiosity->SetTypedTuple(cell, b.data());
-    ++cell;
   };
-  for (fcr::Index e = 0; e < elements.Count(); ++e)
-  {
-    const fcr::TransportElement& element = elements[e];
-    if (!element.IsLeaf())
-    {
-      continue;
-    }
-    if (element.Kind == fcr::ElementKind::SubFace)
-    {
-      const std::array<fcr::Vector3, 3> corners = elements.Corners(e);
-      const vtkIdType own[3] = { nextPoint, nextPoint + 1, nextPoint + 2 };
-      std::copy(corners.begin(), corners.end(), newPoints + (nextPoint - meshPoints));
-      nextPoint += 3;
-      // After the last push-pull a leaf's scalar power is its area times its radiosity.
-      addCell(e, element.Node, own, element.Area > 0.0 ? fcr::Vector3(element.ScalarPower / element.Area) : element.Emission);
-      continue;
-    }
-    const auto& faceRadiosity = element.Side < 0 ? solver.RadiosityBack : solver.Radiosity;
-    for (fcr::Index s = element.Begin; s < element.End; ++s)
-    {
-      const fcr::Index f = elements.Volumes.SolverFaces[s];
-      const fcr::Triangle& t = mesh.Triangles[f];
-      const vtkIdType shared[3] = { t[0], t[1], t[2] };
-      addCell(e, f, shared, faceRadiosity[f]);
-    }
-  }
+  fcr::ParallelFor(
+    meshPoints, [&](std::int64_t begin, std::int64_t end) { std::copy(&mesh.Points[begin], &mesh.Points[0] + end, points + begin); },
+    threads);
+  // Cells [begin, end) of the leaves that hold them.
+  fcr::ParallelFor(
+    cells,
+    [&](std::int64_t begin, std::int64_t end) {
+      std::size_t leaf = std::upper_bound(firstCell.begin(), firstCell.end(), begin) - firstCell.begin() - 1;
+      for (vtkIdType cell = begin; cell < end; ++leaf)
+      {
+        const fcr::Index e = leaves[leaf];
+        const fcr::TransportElement& element = elements[e];
+        if (element.Kind == fcr::ElementKind::SubFace)
+        {
+          const std::array<fcr::Vector3, 3> corners = elements.Corners(e);
+          const vtkIdType own[3] = { firstPoint[leaf], firstPoint[leaf] + 1, firstPoint[leaf] + 2 };
+          std::copy(corners.begin(), corners.end(), points + own[0]);
+          // After the last push-pull a leaf's scalar power is its area times its radiosity.
+          addCell(cell++, e, element.Node, own,
+            element.Area > 0.0 ? fcr::Vector3(element.ScalarPower / element.Area) : element.Emission);
+          continue;
+        }
+        const auto& faceRadiosity = element.Side < 0 ? solver.RadiosityBack : solver.Radiosity;
+        const vtkIdType last = std::min<vtkIdType>(end, firstCell[leaf + 1]);
+        for (; cell < last; ++cell)
+        {
+          const fcr::Index f = elements.Volumes.SolverFaces[element.Begin + (cell - firstCell[leaf])];
+          const fcr::Triangle& t = mesh.Triangles[f];
+          const vtkIdType shared[3] = { t[0], t[1], t[2] };
+          addCell(cell, e, f, shared, faceRadiosity[f]);
+        }
+      }
+    },
+    threads);
   offsets->SetValue(cells, 3 * cells);
 
-  vtkNew<vtkPoints> points;
-  points->SetData(xyz);
+  vtkNew<vtkPoints> pointSet;
+  pointSet->SetData(xyz);
   vtkNew<vtkCellArray> polys;
   polys->SetData(offsets, connectivity);
-  output->SetPoints(points);
+  output->SetPoints(pointSet);
   output->SetPolys(polys);
   for (vtkDataArray* array : std::initializer_list<vtkDataArray*>{ ids, levels, kinds, sides, links, faceIds, radiosity })
   {
@@ -386,6 +421,7 @@ int vtkVectorRadiositySolve::RequestData(
     elementsOutput->Initialize();
     return 1;
   }
+  FilterStages stages;
   // Whatever happens, nothing of the input is lost, and no result of an earlier solve of it
   // stays to be mistaken for this one's.
   output->ShallowCopy(input);
@@ -420,32 +456,45 @@ int vtkVectorRadiositySolve::RequestData(
     vtkErrorMacro("The input cannot be solved: " << problem << ".");
     return 0;
   }
+  stages.Input = stages.Lap();
   if (volumeClustering)
   {
     tree = fcr::SingleFaceForest(mesh); // HRVC builds its volume clusters over the faces themselves
+    stages.HierarchyDecode = stages.Lap();
     if (this->TransferMode == SCALAR)
     {
       vtkWarningMacro("TransferMode applies to Method FaceCluster only; VolumeCluster transfers vectors.");
     }
   }
-  else if (!vtkFaceClusterHierarchyArrays::DecodeForMesh(input->GetFieldData(), mesh, tree, problem))
+  else
   {
-    vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
-                  << "FaceClusterHierarchy to this mesh first, and solve its output.");
-    return 0;
+    bool fits =
+      vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving);
+    stages.HierarchyDecode = stages.Lap();
+    if (fits)
+    {
+      fits = vtkFaceClusterHierarchyArrays::CheckForMesh(input->GetFieldData(), mesh, tree, problem);
+      stages.HierarchyMeshCheck = stages.Lap();
+    }
+    if (!fits)
+    {
+      vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
+                    << "FaceClusterHierarchy to this mesh first, and solve its output.");
+      return 0;
+    }
   }
   fcr::SurfaceMaterials materials;
   if (!this->ReadMaterials(input, materials))
   {
     return 0;
   }
+  stages.Input += stages.Lap();
 
   const auto progress = ProgressTo(this);
   try
   {
-    const auto start = std::chrono::steady_clock::now();
     const fcr::EmbreeRayCaster rays(mesh);
-    const double raySceneSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    stages.RayScene = stages.Lap();
     fcr::RadiositySettings settings = this->Settings();
     settings.VolumeClustering = volumeClustering;
     fcr::RadiositySolver solver(mesh, tree, materials, rays, settings);
@@ -455,6 +504,7 @@ int vtkVectorRadiositySolve::RequestData(
       output->Initialize();
       return 1;
     }
+    stages.Lap(); // the solver's phases, timed inside it
     vtkCellData* cd = output->GetCellData();
     cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
     cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
@@ -465,8 +515,7 @@ int vtkVectorRadiositySolve::RequestData(
     }
     // The ray-casting scene is built here, not by the solver; count it as setup.
     fcr::RadiosityStatistics s = solver.Statistics();
-    s.SetupSeconds += raySceneSeconds;
-    AddStatistics(s, this->Method, output->GetFieldData());
+    s.SetupSeconds += stages.RayScene;
     if (s.BudgetReached != fcr::Budget::None)
     {
       const char* what = s.BudgetReached == fcr::Budget::Elements
@@ -482,7 +531,11 @@ int vtkVectorRadiositySolve::RequestData(
                                                << "coarser than asked; raise the budget for more detail.");
     }
     AddSubFaceArrays(solver, output->GetFieldData());
-    BuildElementsOutput(solver, mesh, elementsOutput);
+    stages.Output = stages.Lap();
+    BuildElementsOutput(solver, mesh, settings.ThreadCount, elementsOutput);
+    stages.ElementOutput = stages.Lap();
+    AddStatistics(s, this->Method, output->GetFieldData());
+    AddStatistics(stages, output->GetFieldData());
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
   }
