@@ -45,7 +45,8 @@ void Pairing(int count, std::uint64_t seed, std::array<int, LinkEstimator::Maxim
   }
 }
 
-/// The emission the link's visible pairs see (kernel-weighted), over the source's mean emission.
+/// The emission the link's visible pairs see (kernel-weighted), over `meanEmission`: the mean at the
+/// source's samples (face clusters), or over the whole source (volume clusters, HRVC).
 float EmissionWeight(double emittingKernelSum, double kernelSum, double meanEmission)
 {
   return meanEmission > 0.0 && kernelSum > 0.0 ? static_cast<float>(emittingKernelSum / (kernelSum * meanEmission)) : 1.0f;
