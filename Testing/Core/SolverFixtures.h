@@ -211,16 +211,16 @@ inline void LightTheCeiling(LitMesh& scene, const Vector3& offset, Index begin, 
 }
 
 /// A closed room (n x n squares per side) with a box of side 0.3 `lift` above its floor ((n / 4)^2
-/// squares per side), rho 0.6, a lamp in the ceiling, all scaled by `scale`; the room's faces come
-/// first (`walls` of them).
-inline SolvedScene BoxInARoom(int n, Index& walls, double lift = 0.0, double scale = 1.0)
+/// squares per side, its lowest corner at x = y = `corner`), rho 0.6, a lamp in the ceiling, all
+/// scaled by `scale`; the room's faces come first (`walls` of them).
+inline SolvedScene BoxInARoom(int n, Index& walls, double lift = 0.0, double scale = 1.0, double corner = 0.3)
 {
   TriangleMesh mesh = RoomAt(n, Vector3::Zero());
   walls = mesh.FaceCount();
   TriangleMesh box = Cube(std::max(1, n / 4));
   for (Vector3& p : box.Points)
   {
-    p = Vector3(0.3, 0.3, lift) + 0.3 * p;
+    p = Vector3(corner, corner, lift) + 0.3 * p;
   }
   Append(mesh, box, Vector3::Zero());
   for (Vector3& p : mesh.Points)

@@ -230,8 +230,9 @@ TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
   const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
   Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
   // Measured: 0.21% at 1e-4 and 0.10% at 3e-5 with the form factor closure (FormFactorClosure.h;
-  // 0.04% and 0.06% before the emission weight and the closure's radiosity floor; 3.9% and 3.0% without it, 6.2% and 3.7% before the clustering's costs were rounded). The
-  // issue asks 0.5% in any closed scene.
+  // 0.04% and 0.06% before the emission weight and the closure's radiosity floor; 3.9% and 3.0%
+  // without the closure, 6.2% and 3.7% before the clustering's costs were rounded). The issue
+  // asks 0.5% in any closed scene.
   EXPECT_LT(coarse, 0.005);
   EXPECT_LT(fine, 0.005);
 }

@@ -115,35 +115,10 @@ TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
     std::vector<double> Regions; // per wall of the room and side of the box, the mean radiosity
   };
   auto solveAt = [](double scale) {
-    TriangleMesh mesh = RoomAt(8, Vector3::Zero());
-    const Index walls = mesh.FaceCount();
-    TriangleMesh box = Cube(2);
-    for (Vector3& p : box.Points)
-    {
-      p = Vector3(0.35, 0.35, 0.2) + 0.3 * p;
-    }
-    Append(mesh, box, Vector3::Zero());
-    for (Vector3& p : mesh.Points)
-    {
-      p *= scale;
-    }
-    SolvedScene scene(std::move(mesh), Vector3::Constant(0.6));
-    for (Index f = 0; f < walls; ++f)
-    {
-      const Vector3 c = scene.FaceCentroid(f) / scale;
-      if (c.z() > 0.999 && std::abs(c.x() - 0.5) < 0.2 && std::abs(c.y() - 0.5) < 0.2)
-      {
-        scene.Materials.Emission[f] = Vector3(10.0, 10.0, 10.0);
-      }
-    }
+    Index walls = 0;
+    SolvedScene scene = BoxInARoom(8, walls, 0.2, scale, 0.35);
     Solved solved{ scene.Solve().Radiosity, {} };
-    const Index perSide = walls / 6, perBoxSide = (scene.Mesh.FaceCount() - walls) / 6;
-    for (int side = 0; side < 12; ++side)
-    {
-      const Index begin = side < 6 ? side * perSide : walls + (side - 6) * perBoxSide;
-      const Index end = begin + (side < 6 ? perSide : perBoxSide);
-      solved.Regions.push_back(MeanRadiosity(scene, [&](Index f) { return f >= begin && f < end; }));
-    }
+    solved.Regions = Regions(scene, solved.Radiosity, walls);
     return solved;
   };
   const Solved metres = solveAt(1.0);
@@ -154,16 +129,13 @@ TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
   for (const double scale : { 1e3, 1e-3 })
   {
     const Solved other = solveAt(scale);
-    double worstFace = 0.0, worstRegion = 0.0;
+    double worstFace = 0.0;
     for (std::size_t f = 0; f < metres.Radiosity.size(); ++f)
     {
       const double reference = std::max(metres.Radiosity[f].mean(), 1e-12);
       worstFace = std::max(worstFace, std::abs(other.Radiosity[f].mean() - metres.Radiosity[f].mean()) / reference);
     }
-    for (std::size_t r = 0; r < metres.Regions.size(); ++r)
-    {
-      worstRegion = std::max(worstRegion, std::abs(other.Regions[r] / metres.Regions[r] - 1.0));
-    }
+    const double worstRegion = WorstRatio(other.Regions, metres.Regions);
     std::printf("[ measured ] metres against scale %.0e: worst face differs by %.3f, worst wall or box side by %.4f\n",
       scale, worstFace, worstRegion);
     EXPECT_LT(worstRegion, 0.005) << "scale " << scale;
