@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace fcr
 {
@@ -26,19 +28,76 @@ Vector3 Perpendicular(const Vector3& n)
   return n.cross(axis).normalized();
 }
 
-} // namespace
-
-double ClosureShare(double formFactorSum, double uncertainty, bool enclosed)
+double ClosureChange(double formFactorSum, bool enclosed)
 {
-  if (!(uncertainty > 0.0) || !(formFactorSum >= 0.0))
+  if (!(formFactorSum >= 0.0))
   {
     return 0.0;
   }
   const double target = enclosed ? 1.0 : std::min(formFactorSum, 1.0);
   // Raised by at most a quarter of what it has: a sum far below 1 is light the links miss (a
   // face hidden under a block, a floor beside a box standing on it), not sampling error.
-  const double change = std::min(target - formFactorSum, LargestRaise * formFactorSum);
-  return std::clamp(change / uncertainty, -1.0, 1.0);
+  return std::min(target - formFactorSum, LargestRaise * formFactorSum);
+}
+
+} // namespace
+
+double ClosureFactorFromSums(
+  double formFactorSum, double boundSum, double squareSum, double largestBound, bool enclosed, bool squared)
+{
+  const double change = ClosureChange(formFactorSum, enclosed);
+  if (change == 0.0 || !(boundSum > 0.0) || !(squareSum > 0.0))
+  {
+    return 0.0;
+  }
+  if (!squared)
+  {
+    return std::clamp(change / boundSum, -1.0, 1.0);
+  }
+  const double factor = change / squareSum;
+  return std::abs(factor) * largestBound <= 1.0 ? factor : std::numeric_limits<double>::quiet_NaN();
+}
+
+double ClosureFactor(double formFactorSum, std::vector<double>& bounds, bool enclosed, bool squared)
+{
+  const double change = ClosureChange(formFactorSum, enclosed);
+  const double need = std::abs(change);
+  bounds.erase(std::remove_if(bounds.begin(), bounds.end(), [](double b) { return !(b > 0.0); }), bounds.end());
+  if (!(need > 0.0) || bounds.empty())
+  {
+    return 0.0;
+  }
+  if (!squared)
+  {
+    // Every link moves by the same share of its bound, at most all of it.
+    double total = 0.0;
+    for (double b : bounds)
+    {
+      total += b;
+    }
+    return std::clamp(change / total, -1.0, 1.0);
+  }
+  // Water filling: the k largest bounds move by their whole bound, the rest by s b^2, for the
+  // smallest k at which the rest stay below their bounds.
+  std::sort(bounds.begin(), bounds.end(), std::greater<double>());
+  const std::size_t n = bounds.size();
+  std::vector<double> squaresAfter(n + 1, 0.0);
+  for (std::size_t i = n; i-- > 0;)
+  {
+    squaresAfter[i] = squaresAfter[i + 1] + bounds[i] * bounds[i];
+  }
+  double saturated = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const double factor = (need - saturated) / squaresAfter[k];
+    if (factor * bounds[k] <= 1.0)
+    {
+      return change > 0.0 ? factor : -factor;
+    }
+    saturated += bounds[k];
+  }
+  const double infinite = std::numeric_limits<double>::infinity();
+  return change > 0.0 ? infinite : -infinite;
 }
 
 bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& caster, std::uint64_t seed,

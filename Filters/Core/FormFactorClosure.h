@@ -12,16 +12,23 @@
 /// high makes the room 9% too bright. So every leaf's form factor sum is corrected: where probe
 /// rays from it all meet the scene (it is enclosed) to 1; elsewhere only down to 1, if above.
 /// The correction is shared among the leaf's links (its own and its ancestors') in proportion
-/// to their error bounds, the least-squares adjustment when the bounds are the uncertainties:
-/// links from bright sources are refined until their bounds are small, so it is mostly the
-/// dim neighbours' coarse links that move. Scaling all of a leaf's light instead (tried first)
-/// put the error of those neighbours onto the lamp: in a room lit directly only, 2.6% more
-/// light was absorbed than emitted (0.7% without closure).
+/// to their error bounds squared, the least-squares adjustment when the bounds are the
+/// uncertainties (standard deviations), and no link moves by more than its bound: links from
+/// bright sources are refined until their bounds are small, so it is mostly the dim
+/// neighbours' coarse links that move. Scaling all of a leaf's light instead (tried first) put
+/// the error of those neighbours onto the lamp: in a room lit directly only, 2.6% more light
+/// was absorbed than emitted (0.7% without closure). Sharing in proportion to the bounds
+/// themselves (tried second) still gave the refined lamp links too much: with rho 0 everywhere
+/// and a box in the room, 1.9% more light was absorbed than emitted (-0.2% now and without
+/// the closure).
 
 #include "RayCaster.h"
 #include "TransportElements.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace fcr
 {
@@ -41,13 +48,33 @@ constexpr int ClosureProbeRays = 32;
 /// closure still adds light behind an occluder (1.5% in the mesh-independence room).
 constexpr double ClosureRadiosityFloor = 0.1;
 
-/// The share in [-1, 1] of each link's error bound to add to its form factor, for a leaf whose
-/// links' form factors sum to `formFactorSum` with error bounds summing to `uncertainty`;
-/// `enclosed`: every probe ray from it met the scene. The sum is moved to 1 where the leaf is
-/// enclosed, and down to 1 where it is above (never physical); elsewhere it is left. It is
-/// raised by at most a quarter of itself (a sum far below 1 is light its links miss, such as a
-/// face hidden under a block, not sampling error), and no link moves by more than its bound.
-double ClosureShare(double formFactorSum, double uncertainty, bool enclosed);
+/// The factor s of a leaf whose links' form factors sum to `formFactorSum`, their error bounds
+/// (as form factors) being `bounds` (reordered), for which moving every link by
+/// ClosureMove(s, bound, squared) closes the sum; `enclosed`: every probe ray from it met the scene.
+/// The sum is moved to 1 where the leaf is enclosed, and down to 1 where it is above (never
+/// physical); elsewhere it is left. It is raised by at most a quarter of itself (a sum far below
+/// 1 is light its links miss, such as a face hidden under a block, not sampling error). When
+/// even every link at its bound falls short, s is infinite: each link moves by its bound.
+double ClosureFactor(double formFactorSum, std::vector<double>& bounds, bool enclosed, bool squared = true);
+
+/// ClosureFactor from the sum of the bounds, the sum of their squares and the largest bound;
+/// NaN where a link would reach its bound before the sum closes (then ClosureFactor needs the
+/// bounds themselves).
+double ClosureFactorFromSums(
+  double formFactorSum, double boundSum, double squareSum, double largestBound, bool enclosed, bool squared = true);
+
+/// How far a link of error bound `bound` moves its form factor for the factor s: s bound^2 (the
+/// least-squares share when the bounds are standard deviations), or with `squared` false
+/// s bound (the share of volume clustering, below); at most the bound itself.
+inline double ClosureMove(double factor, double bound, bool squared = true)
+{
+  if (!(bound > 0.0) || factor == 0.0)
+  {
+    return 0.0;
+  }
+  const double move = std::min(std::abs(factor) * bound * (squared ? bound : 1.0), bound);
+  return factor > 0.0 ? move : -move;
+}
 
 /// Whether every one of ClosureProbeRays cosine-distributed rays from the element's sample
 /// points meets a face of the scene on a side that sends light (the front of a one-sided face,

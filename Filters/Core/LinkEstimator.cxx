@@ -203,6 +203,21 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   const double formFactorLimit = std::min(1.0, s.Area / r.Area);
   TransportLink& link = estimate.Link;
   link.PartlyOccluded = visible < facing;
+  if (s.IsCluster() && !volumeSource)
+  {
+    // What the pairs saw at each of the source's samples: the gather weighs the light the
+    // cluster reflects by it (TransportLink::SourceKernels).
+    std::array<double, SourceKernelShares> shares{};
+    for (int k = 0; k < n; ++k)
+    {
+      shares[order[k] % SourceKernelShares] += kernels[k];
+    }
+    const double largest = *std::max_element(shares.begin(), shares.end());
+    for (int i = 0; i < SourceKernelShares; ++i)
+    {
+      link.SourceKernels[i] = static_cast<std::uint8_t>(std::lround(255.0 * shares[i] / largest));
+    }
+  }
 
   if (this->VolumeClustering && s.Kind == ElementKind::VolumeCluster)
   {

@@ -51,6 +51,10 @@ struct RadiositySettings
   /// Scale each leaf's irradiance so that its form factors sum to 1 where it is enclosed and
   /// never exceed 1 elsewhere (FormFactorClosure.h); off only to measure what it corrects.
   bool FormFactorClosure = true;
+  /// Weigh the light a link carries from an opened cluster by what its sample pairs see of the
+  /// cluster's uneven reflected radiosity (TransportLink::SourceKernels); off only to measure
+  /// what it corrects.
+  bool ReflectionWeights = true;
 
   /// Budgets, 0 for none. With any of them, refinement runs in passes of falling Epsilon (from
   /// 1e-2, a factor 4 per pass, down to Epsilon); when a budget would be exceeded the solver

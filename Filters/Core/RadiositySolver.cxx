@@ -304,6 +304,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
   const bool volumeClustering = this->Settings.VolumeClustering;
+  this->BoundSums.resize(elements.Count());
   ParallelFor(
     elements.Count(),
     [&](std::int64_t begin, std::int64_t end) {
@@ -311,7 +312,16 @@ void RadiositySolver::Gather(bool unitRadiosity)
       {
         TransportElement& r = elements[e];
         DirectionalIrradiance gathered;
-        Vector3 uncertain = Vector3::Zero(); // error bound (as a form factor) x source radiosity
+        // What the closure moves (FormFactorClosure.h): the bounds of the links the gather takes
+        // light from, as ForEachLinkBound lists them.
+        ClosureSums bounds;
+        auto bound = [&](double b, const Vector3& radiosity) {
+          bounds.Bounds += b;
+          bounds.Squares += b * b;
+          bounds.Linear += b * radiosity;
+          bounds.Squared += b * b * radiosity;
+          bounds.Largest = std::max(bounds.Largest, b);
+        };
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
         for (const TransportLink& link : r.Links)
@@ -323,11 +333,15 @@ void RadiositySolver::Gather(bool unitRadiosity)
             if (s.Area > 0.0)
             {
               gathered.Used |= 1u;
-              const Vector3 power = unitRadiosity
-                ? Vector3(Vector3::Constant(s.Area))
-                : Vector3((s.ScalarPower + (link.EmissionWeight - 1.0) * s.Area * s.Emission).cwiseMax(0.0));
+              const Vector3 emitted = s.Area * s.Emission;
+              const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area))
+                                                  : Vector3(((s.ScalarPower - emitted).cwiseProduct(this->ReflectionWeight(link)) +
+                                                      link.EmissionWeight * emitted).cwiseMax(0.0));
               gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
-              uncertain += (link.ErrorFactor / (r.Area * s.Area)) * power;
+              if (r.Area > 0.0)
+              {
+                bound(link.ErrorFactor / r.Area, unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area));
+              }
             }
             continue;
           }
@@ -347,19 +361,24 @@ void RadiositySolver::Gather(bool unitRadiosity)
                 : Vector3((s.ScalarPower / s.Area + (link.EmissionWeight - 1.0) * s.Emission).cwiseMax(0.0));
             }
           }
+          else if (unitRadiosity)
+          {
+            toward = Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m)));
+          }
           else
           {
             // The emission part of the power vector, S e, counts as much as the link's samples
-            // see of it (TransportLink::EmissionWeight).
-            toward = unitRadiosity ? Vector3(Vector3::Constant(std::max(0.0, -s.NormalSum.dot(m))))
-                                   : Vector3((-(s.Power.transpose() * m) -
-                                       (link.EmissionWeight - 1.0) * s.NormalSum.dot(m) * s.Emission).cwiseMax(0.0));
+            // see of it (TransportLink::EmissionWeight), and the reflected rest as much as they
+            // see of the reflected light (TransportLink::SourceKernels).
+            const double facing = s.NormalSum.dot(m);
+            const Vector3 reflected = -(s.Power.transpose() * m) + facing * s.Emission;
+            toward = (reflected.cwiseProduct(this->ReflectionWeight(link)) -
+              link.EmissionWeight * facing * s.Emission).cwiseMax(0.0);
           }
           gathered.Add(m, link.Visibility * toward);
           if (s.Area > 0.0 && r.Area > 0.0)
           {
-            const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area);
-            uncertain += (link.ErrorFactor / r.Area) * radiosity;
+            bound(link.ErrorFactor / r.Area, unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area));
           }
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
@@ -373,7 +392,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones())
             : meanNormalLength > 0.0              ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
                                                   : Vector3(r.ScalarPower / r.Area);
-          uncertain += selfFormFactor * radiosity; // the whole self transfer is an estimate
+          bound(selfFormFactor, radiosity); // the whole self transfer is an estimate
           if (scalar)
           {
             gathered.Used |= 1u;
@@ -385,7 +404,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           }
         }
         r.Irradiance = gathered;
-        r.UncertainIrradiance = uncertain;
+        this->BoundSums[e] = bounds;
       }
     },
     this->Settings.ThreadCount, 256);
@@ -396,47 +415,64 @@ void RadiositySolver::CloseFormFactors()
   TransportElements& elements = *this->Hierarchy;
   this->Gather(true);
   // Each leaf's form factor sum (what it would receive, by its mean normal as push-pull takes
-  // it, if every source had radiosity 1) and the sum of its links' error bounds.
+  // it, if every source had radiosity 1) and the bounds of the links reaching it (its own and
+  // its ancestors').
   struct Sum
   {
     Index Leaf;
-    double FormFactors, Uncertainty;
+    double FormFactors;
+    ClosureSums Bounds;
   };
   std::vector<Sum> sums;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
-  std::function<void(Index, const DirectionalIrradiance&, double)> visit = [&](Index e,
-                                                                               const DirectionalIrradiance& above,
-                                                                               double uncertaintyAbove) {
-    DirectionalIrradiance total = above;
-    total += elements[e].Irradiance;
-    const TransportElement& element = elements[e];
-    const double uncertainty = uncertaintyAbove + element.UncertainIrradiance[0];
-    if (!element.IsLeaf())
-    {
-      for (int i = 0; i < element.ChildCount; ++i)
+  std::function<void(Index, const DirectionalIrradiance&, const ClosureSums&)> visit =
+    [&](Index e, const DirectionalIrradiance& above, const ClosureSums& boundsAbove) {
+      DirectionalIrradiance total = above;
+      total += elements[e].Irradiance;
+      const ClosureSums bounds = boundsAbove + this->BoundSums[e];
+      const TransportElement& element = elements[e];
+      if (!element.IsLeaf())
       {
-        visit(element.FirstChild + i, total, uncertainty);
+        for (int i = 0; i < element.ChildCount; ++i)
+        {
+          visit(element.FirstChild + i, total, bounds);
+        }
+        return;
       }
-      return;
-    }
-    const double length = element.NormalSum.norm();
-    const double sum = scalar ? total.Vectors[0](0, 0)
-      : length > 0.0          ? total.Received(element.NormalSum / length)[0]
-                              : 0.0;
-    sums.push_back({ e, sum, uncertainty });
-  };
-  visit(TransportElements::Root, DirectionalIrradiance(), 0.0);
-  // Probe the leaves not probed yet (rays are the cost; each leaf is probed once).
+      const double length = element.NormalSum.norm();
+      const double sum = scalar ? total.Vectors[0](0, 0)
+        : length > 0.0          ? total.Received(element.NormalSum / length)[0]
+                                : 0.0;
+      sums.push_back({ e, sum, bounds });
+    };
+  visit(TransportElements::Root, DirectionalIrradiance(), ClosureSums());
+  // Probe the leaves not probed yet (rays are the cost; each leaf is probed once), and find
+  // the factor that closes each one's sum: from the sums where no link reaches its bound, else
+  // by water filling over the bounds themselves.
+  const bool squared = !this->Settings.VolumeClustering;
   std::vector<std::int64_t> rays(sums.size(), 0);
+  std::vector<double> factors(sums.size(), 0.0);
   ParallelFor(
     static_cast<std::int64_t>(sums.size()),
     [&](std::int64_t begin, std::int64_t end) {
+      std::vector<double> bounds;
       for (std::int64_t i = begin; i < end; ++i)
       {
         TransportElement& leaf = elements[sums[i].Leaf];
         if (leaf.Enclosed < 0)
         {
           leaf.Enclosed = IsEnclosed(elements, sums[i].Leaf, this->Rays, this->Settings.Seed, rays[i]) ? 1 : 0;
+        }
+        const ClosureSums& b = sums[i].Bounds;
+        factors[i] = ClosureFactorFromSums(sums[i].FormFactors, b.Bounds, b.Squares, b.Largest, leaf.Enclosed > 0, squared);
+        if (std::isnan(factors[i]))
+        {
+          bounds.clear();
+          for (Index a = sums[i].Leaf; a >= 0; a = elements[a].Parent)
+          {
+            this->ForEachLinkBound(a, [&](double bound, const Vector3&) { bounds.push_back(bound); });
+          }
+          factors[i] = ClosureFactor(sums[i].FormFactors, bounds, leaf.Enclosed > 0, squared);
         }
       }
     },
@@ -447,27 +483,81 @@ void RadiositySolver::CloseFormFactors()
   {
     this->Stats.RaysCast += rays[i];
     TransportElement& leaf = elements[sums[i].Leaf];
-    const double share = ClosureShare(sums[i].FormFactors, sums[i].Uncertainty, leaf.Enclosed > 0);
-    leaf.ClosureShare = static_cast<float>(share);
-    this->Stats.ClosedLeaves += share != 0.0;
+    leaf.ClosureFactor = factors[i];
+    leaf.ClosureIrradiance.setZero();
+    this->Stats.ClosedLeaves += factors[i] != 0.0;
     this->Stats.SmallestFormFactorSum = std::min(this->Stats.SmallestFormFactorSum, sums[i].FormFactors);
     this->Stats.LargestFormFactorSum = std::max(this->Stats.LargestFormFactorSum, sums[i].FormFactors);
   }
 }
 
-void RadiositySolver::ApplyClosure(Index e, const Vector3& uncertainAbove)
+template <typename Visit>
+void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
 {
-  TransportElements& elements = *this->Hierarchy;
-  TransportElement& element = elements[e];
-  const Vector3 uncertain = uncertainAbove + element.UncertainIrradiance;
-  if (element.IsLeaf())
+  const TransportElements& elements = *this->Hierarchy;
+  const TransportElement& r = elements[e];
+  if (!(r.Area > 0.0))
   {
-    element.ClosureIrradiance = element.ClosureShare * uncertain;
     return;
   }
-  for (int i = 0; i < element.ChildCount; ++i)
+  const bool scalar = this->Settings.Mode == TransferMode::Scalar;
+  const bool flat = !r.IsCluster();
+  const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
+  for (const TransportLink& link : r.Links)
   {
-    this->ApplyClosure(element.FirstChild + i, uncertain);
+    const TransportElement& s = elements[link.Source];
+    if (!(s.Area > 0.0) || (!scalar && flat && normal.dot(link.Transport) <= 0.0))
+    {
+      continue; // the gather takes nothing from it (the source lies behind a flat receiver)
+    }
+    visit(link.ErrorFactor / r.Area, Vector3(s.ScalarPower / s.Area));
+  }
+  if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster)
+  {
+    // The whole self transfer is an estimate: its bound is the form factor itself, and it
+    // carries the radiosity the power vector does (as the gather sends it).
+    const double length2 = r.NormalSum.squaredNorm();
+    visit(r.SelfErrorFactor / r.Area,
+      length2 > 0.0 ? Vector3(r.Power.transpose() * r.NormalSum / length2) : Vector3(r.ScalarPower / r.Area));
+  }
+}
+
+void RadiositySolver::ApplyClosure(Index e, const ClosureSums& above)
+{
+  TransportElements& elements = *this->Hierarchy;
+  const ClosureSums sums = above + this->BoundSums[e];
+  TransportElement& element = elements[e];
+  if (!element.IsLeaf())
+  {
+    for (int i = 0; i < element.ChildCount; ++i)
+    {
+      this->ApplyClosure(element.FirstChild + i, sums);
+    }
+    return;
+  }
+  const double factor = element.ClosureFactor;
+  if (factor == 0.0)
+  {
+    return;
+  }
+  if (this->Settings.VolumeClustering)
+  {
+    element.ClosureIrradiance = std::clamp(factor, -1.0, 1.0) * sums.Linear; // every link by s bound
+  }
+  else if (std::abs(factor) * sums.Largest <= 1.0)
+  {
+    element.ClosureIrradiance = factor * sums.Squared; // no link at its bound
+  }
+  else
+  {
+    Vector3 added = Vector3::Zero();
+    for (Index a = e; a >= 0; a = elements[a].Parent)
+    {
+      this->ForEachLinkBound(a, [&](double bound, const Vector3& radiosity) {
+        added += ClosureMove(factor, bound) * radiosity;
+      });
+    }
+    element.ClosureIrradiance = added;
   }
 }
 
@@ -530,6 +620,119 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
   again.Power = power;
   again.ScalarPower = scalarPower;
   again.PeakRadiosity = peak;
+}
+
+Vector3 RadiositySolver::ReflectionWeight(const TransportLink& link) const
+{
+  const Index source = link.Source;
+  const TransportElement& s = (*this->Hierarchy)[source];
+  if (!s.UnevenReflection)
+  {
+    return Vector3::Ones(); // a leaf or a face: one radiosity over all its samples
+  }
+  // The kernel-weighted mean of the shares' radiosity over their plain mean (the shares are
+  // kept divided by it), as EmissionWeight; at most the share count (all at one sample).
+  const std::array<Eigen::Vector3f, SourceKernelShares>& relative = s.RelativeReflection;
+  Eigen::Vector3f seen = Eigen::Vector3f::Zero();
+  float kernels = 0.0f;
+  for (int i = 0; i < SourceKernelShares; ++i)
+  {
+    const float kernel = link.SourceKernels[i];
+    seen += kernel * relative[i];
+    kernels += kernel;
+  }
+  if (!(kernels > 0.0f))
+  {
+    return Vector3::Ones();
+  }
+  return (seen / kernels).cwiseMin(static_cast<float>(SourceKernelShares)).cast<double>();
+}
+
+void RadiositySolver::SampleReflectedRadiosity()
+{
+  TransportElements& elements = *this->Hierarchy;
+  const Index count = elements.Count();
+  if (this->Settings.VolumeClustering || !this->Settings.ReflectionWeights)
+  {
+    return; // volume clusters send their mean radiosity (LinkEstimator), faces are even
+  }
+  const int samples = elements.SamplesPerElement;
+  this->SampleHolders.resize(static_cast<std::size_t>(count) * samples, -1);
+  ParallelFor(
+    count,
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t e = begin; e < end; ++e)
+      {
+        TransportElement& element = elements[e];
+        element.UnevenReflection = false;
+        if (!element.IsCluster() || element.IsLeaf())
+        {
+          continue;
+        }
+        std::array<Eigen::Vector3f, SourceKernelShares> sums;
+        sums.fill(Eigen::Vector3f::Zero()); // Eigen's vectors start uninitialized
+        std::array<int, SourceKernelShares> counts{};
+        const std::int32_t* positions = elements.SamplePositions(e);
+        Index* holders = this->SampleHolders.data() + e * samples;
+        bool uneven = false;
+        for (int k = 0; k < samples; ++k)
+        {
+          // The deepest element holding the sample: a leaf, or a face (its sub-faces' mean);
+          // refinement only opens elements, so the search goes on from the last one found.
+          Index at = holders[k] >= 0 ? holders[k] : e;
+          while (elements[at].IsCluster() && !elements[at].IsLeaf())
+          {
+            const TransportElement& node = elements[at];
+            Index next = -1;
+            for (int c = 0; c < node.ChildCount && next < 0; ++c)
+            {
+              const TransportElement& child = elements[node.FirstChild + c];
+              next = positions[k] >= child.Begin && positions[k] < child.End ? node.FirstChild + c : -1;
+            }
+            if (next < 0)
+            {
+              break;
+            }
+            at = next;
+          }
+          holders[k] = at;
+          uneven = uneven || at != holders[0];
+          const TransportElement& holder = elements[at];
+          const double length2 = holder.NormalSum.squaredNorm();
+          const Vector3 radiosity = length2 > 0.0 ? Vector3(holder.Power.transpose() * holder.NormalSum / length2)
+            : holder.Area > 0.0                   ? Vector3(holder.ScalarPower / holder.Area)
+                                                  : Vector3::Zero();
+          sums[k % SourceKernelShares] += (radiosity - holder.Emission).cwiseMax(0.0).cast<float>();
+          ++counts[k % SourceKernelShares];
+        }
+        if (!uneven)
+        {
+          continue; // all its samples in one element: one radiosity
+        }
+        // Each share's mean radiosity over the mean of the shares (1 where that mean is 0).
+        Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+        int used = 0;
+        for (int i = 0; i < SourceKernelShares; ++i)
+        {
+          if (counts[i] > 0)
+          {
+            sums[i] /= static_cast<float>(counts[i]);
+            mean += sums[i];
+            ++used;
+          }
+        }
+        mean /= static_cast<float>(std::max(used, 1));
+        for (int i = 0; i < SourceKernelShares; ++i)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            element.RelativeReflection[i][c] = counts[i] == 0 ? 0.0f : mean[c] > 0.0f ? sums[i][c] / mean[c] : 1.0f;
+          }
+        }
+        element.UnevenReflection = true;
+      }
+    },
+    this->Settings.ThreadCount, 256);
 }
 
 void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIrradiance& total)
@@ -768,11 +971,12 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Gather();
     if (settings.FormFactorClosure)
     {
-      this->ApplyClosure(TransportElements::Root, Vector3::Zero());
+      this->ApplyClosure(TransportElements::Root, ClosureSums());
     }
     this->Stats.GatherSeconds += SecondsSince(start);
     start = Clock::now();
     this->PushPull(TransportElements::Root, DirectionalIrradiance());
+    this->SampleReflectedRadiosity();
     this->Stats.PushPullSeconds += SecondsSince(start);
     ++this->Stats.Iterations;
     const double updated = elements[TransportElements::Root].ScalarPower.sum();

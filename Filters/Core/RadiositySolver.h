@@ -18,6 +18,7 @@
 #include "RayCaster.h"
 #include "TransportElements.h"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <functional>
@@ -82,11 +83,34 @@ private:
   /// With unitRadiosity, every source counts as radiosity 1: the irradiance is then the
   /// receivers' form factors, which CloseFormFactors sums up.
   void Gather(bool unitRadiosity = false);
-  /// Sets every leaf's ClosureShare from its form factor sum (FormFactorClosure.h).
+  /// Sets every leaf's ClosureFactor from its form factor sum (FormFactorClosure.h).
   void CloseFormFactors();
   /// After a gather: every leaf's ClosureIrradiance, from the uncertain irradiance of its links.
-  void ApplyClosure(Index e, const Vector3& uncertainAbove);
+  /// The sums over links of what the closure moves: their bounds (as form factors), squared
+  /// bounds, and each times its source's radiosity; the largest bound.
+  struct ClosureSums
+  {
+    double Bounds = 0.0, Squares = 0.0, Largest = 0.0;
+    Vector3 Linear = Vector3::Zero(), Squared = Vector3::Zero();
+    ClosureSums operator+(const ClosureSums& o) const
+    {
+      return { this->Bounds + o.Bounds, this->Squares + o.Squares, std::max(this->Largest, o.Largest),
+        this->Linear + o.Linear, this->Squared + o.Squared };
+    }
+  };
+  /// Sets the closure's irradiance of the leaves below e (`above`: the sums over e's ancestors).
+  void ApplyClosure(Index e, const ClosureSums& above);
+  /// Calls visit(bound, source radiosity) for each link the gather takes light from into the
+  /// element (its own links and its open self link): the links the closure moves.
+  template <typename Visit>
+  void ForEachLinkBound(Index e, Visit&& visit) const;
   void PushPull(Index e, const DirectionalIrradiance& above);
+  /// After a push-pull: the reflected radiosity at each opened cluster's sample points (the
+  /// deepest element below it holding each one), for the gather's weighting.
+  void SampleReflectedRadiosity();
+  /// Per channel: how much of its source's reflected light a link carries (1 from a leaf or a
+  /// face): its kernel-weighted share of the source's sampled reflected radiosity over the mean.
+  Vector3 ReflectionWeight(const TransportLink& link) const;
   /// Volume clustering: a leaf cluster's power from all its faces, each lit by `total`.
   void PushToFaces(TransportElement& element, const DirectionalIrradiance& total);
   void PostProcess();
@@ -99,6 +123,11 @@ private:
   std::unique_ptr<TransportElements> Hierarchy;
   std::unique_ptr<LinkEstimator> Estimator;
   RadiosityStatistics Stats;
+  /// Per element and sample, the element that held the sample at the last
+  /// SampleReflectedRadiosity (where the next one starts looking; -1 before the first).
+  std::vector<Index> SampleHolders;
+  /// Per element, the sums over its own links for the closure (filled by every gather).
+  std::vector<ClosureSums> BoundSums;
   double Threshold = 0.0; ///< eps times the emitted power
   /// Links in the elements plus links waiting to be estimated (for the link budget).
   std::int64_t CommittedLinks = 0;

@@ -102,9 +102,9 @@ Index TransportElements::Append(TransportElement&& element, Index parent)
   this->Elements.push_back(std::move(element));
   const Index e = this->Count() - 1;
   std::vector<Vector3> points(this->SamplesPerElement), normals(this->SamplesPerElement);
-  std::vector<Index> faces(this->SamplesPerElement);
+  std::vector<Index> faces(this->SamplesPerElement), positions(this->SamplesPerElement);
   std::uint64_t state = this->SampleSeed ^ (0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(e + 1));
-  this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data(), faces.data());
+  this->Sample(e, this->SamplesPerElement, SplitMix(state), points.data(), normals.data(), faces.data(), positions.data());
   TransportElement& added = this->Elements[e];
   double emission = 0.0;
   for (int k = 0; k < this->SamplesPerElement; ++k)
@@ -112,6 +112,7 @@ Index TransportElements::Append(TransportElement&& element, Index parent)
     this->Points.push_back(points[k].cast<float>());
     this->Normals.push_back(normals[k].cast<float>());
     this->Faces.push_back(static_cast<std::int32_t>(faces[k]));
+    this->Positions.push_back(static_cast<std::int32_t>(positions[k]));
     const Vector3& e = this->Materials.Emission[faces[k]];
     added.EvenEmission = added.EvenEmission && e == this->Materials.Emission[faces[0]];
     emission += e.mean() / this->SamplesPerElement;
@@ -295,7 +296,8 @@ std::array<std::array<float, 3>, 3> TransportElements::Barycentric(Index e) cons
   }
 }
 
-void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces) const
+void TransportElements::Sample(
+  Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces, Index* positions) const
 {
   // Rank-1 lattice of the R2 sequence (plastic constant), shifted by a random offset:
   // stratified like a grid for any count, and decorrelated between links.
@@ -314,6 +316,10 @@ void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* 
       if (faces)
       {
         faces[k] = element.Node;
+      }
+      if (positions)
+      {
+        positions[k] = element.Begin;
       }
     }
     return;
@@ -336,6 +342,10 @@ void TransportElements::Sample(Index e, int count, std::uint64_t seed, Vector3* 
     if (faces)
     {
       faces[k] = face;
+    }
+    if (positions)
+    {
+      positions[k] = s;
     }
   }
 }

@@ -29,6 +29,10 @@ enum class ElementKind : std::uint8_t
   BothSides = 4
 };
 
+/// How many shares of a link's kernel over its source's samples the link keeps (source sample k
+/// counts in share k % SourceKernelShares).
+constexpr int SourceKernelShares = 16;
+
 /// Light arriving at an element from one source element (paper section 3.2).
 struct TransportLink
 {
@@ -49,6 +53,13 @@ struct TransportLink
   /// (0.1% more with the weight; Documentation/solver.md, "Energy balance"). Volume clustering, links from a volume cluster: over the
   /// cluster's mean emission, and the gather sends its mean radiosity with this emission.
   float EmissionWeight = 1.0f;
+  /// From a cluster: the visible kernel its sample pairs found at each of the source's sample
+  /// points (in shares, see SourceKernelShares), scaled so the largest is 255; all zero from
+  /// a face, or when no pair saw the source. The light a cluster reflects is uneven too (the
+  /// part near a bright receiver is brighter), and the receivers that see its bright part best
+  /// are the ones it sends most to: the gather weighs the reflected light by what these
+  /// samples see of it, as EmissionWeight does the emission (RadiositySolver::Gather).
+  std::array<std::uint8_t, SourceKernelShares> SourceKernels{};
 };
 
 /// Per-face material, linear in each of the three colour channels.
@@ -99,16 +110,19 @@ struct TransportElement
   DirectionalIrradiance Irradiance;
   /// Power vectors P (columns: colour channels), pulled up by summation.
   Eigen::Matrix3d Power = Eigen::Matrix3d::Zero();
+  /// Opened clusters whose samples lie in more than one element below them: the reflected
+  /// radiosity there, per share of the samples (SourceKernelShares), over the shares' mean
+  /// (RadiositySolver::SampleReflectedRadiosity; beside Power, which the gather reads too).
+  bool UnevenReflection = false;
+  std::array<Eigen::Vector3f, SourceKernelShares> RelativeReflection;
   /// Scalar power sum A B per channel, for the error estimates.
   Vector3 ScalarPower = Vector3::Zero();
-  /// Form factor closure (FormFactorClosure.h). Uncertain: over this element's own links, each
-  /// link's error bound (as a form factor) times its source's radiosity. Leaves: ClosureShare,
-  /// the share of those bounds (of the leaf's and its ancestors' links) that closes its form
-  /// factors; ClosureIrradiance, what that adds; Enclosed, -1 until probed, then whether
-  /// probe rays all met the scene.
-  Vector3 UncertainIrradiance = Vector3::Zero();
+  /// Form factor closure (FormFactorClosure.h), leaves only: ClosureFactor, the factor by which
+  /// the links reaching the leaf (its own and its ancestors') move their form factors to close
+  /// its sum (ClosureMove); ClosureIrradiance, what that adds; Enclosed, -1 until probed, then
+  /// whether probe rays all met the scene.
   Vector3 ClosureIrradiance = Vector3::Zero();
-  float ClosureShare = 0.0f;
+  double ClosureFactor = 0.0;
   std::int8_t Enclosed = -1;
 
   std::vector<TransportLink> Links;
@@ -145,7 +159,8 @@ public:
 
   /// `count` points on the element, distributed by area (stratified, scrambled by `seed`), with
   /// the normal of the face each lies on (times the element's side).
-  void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces = nullptr) const;
+  void Sample(Index e, int count, std::uint64_t seed, Vector3* points, Vector3* normals, Index* faces = nullptr,
+    Index* positions = nullptr) const;
 
   /// The element's own sample points and their normals (SamplesPerElement of each), fixed when
   /// it was created: sampling a big cluster walks cold memory (its faces by area), so each
@@ -154,6 +169,8 @@ public:
   const Eigen::Vector3f* SampleNormals(Index e) const { return this->Normals.data() + e * this->SamplesPerElement; }
   /// The input face each of the element's sample points lies on.
   const std::int32_t* SampleFaces(Index e) const { return this->Faces.data() + e * this->SamplesPerElement; }
+  /// The solver position (in the order of Begin and End) of each sample point's face.
+  const std::int32_t* SamplePositions(Index e) const { return this->Positions.data() + e * this->SamplesPerElement; }
   const int SamplesPerElement;
 
   /// The corners of a face or sub-face element.
@@ -186,6 +203,7 @@ private:
   LargeVector<Eigen::Vector3f> Points;
   LargeVector<Eigen::Vector3f> Normals;
   LargeVector<std::int32_t> Faces;
+  LargeVector<std::int32_t> Positions;
   std::deque<std::array<Vector3, 3>> SubTriangles;
   /// Per solver position: running sums of A rho and A e.
   LargeVector<Vector3> CumulativeReflectedArea;

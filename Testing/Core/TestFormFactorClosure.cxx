@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <vector>
 
 using namespace fcr;
 using namespace fcr::fixtures;
@@ -50,14 +52,32 @@ std::array<double, 2> RoomFormFactorSums(bool closure)
 
 TEST(FormFactorClosure, ShareClosesEnclosedLeavesAndCapsTheOthers)
 {
-  // The share of the links' error bounds (summing to the second argument) that brings the sum to 1.
-  EXPECT_DOUBLE_EQ(ClosureShare(0.9, 0.5, true), 0.2);
-  EXPECT_NEAR(ClosureShare(1.1, 0.5, true), -0.2, 1e-12);
-  EXPECT_NEAR(ClosureShare(1.1, 0.5, false), -0.2, 1e-12); // a sum above 1 is never physical
-  EXPECT_EQ(ClosureShare(0.9, 0.5, false), 0.0);         // part of the sky may be open
-  EXPECT_DOUBLE_EQ(ClosureShare(0.4, 1.0, true), 0.1);   // raised by at most a quarter of 0.4
-  EXPECT_EQ(ClosureShare(1.5, 0.1, true), -1.0);         // no link moves by more than its bound
-  EXPECT_EQ(ClosureShare(0.9, 0.0, true), 0.0);          // nothing uncertain: nothing to move
+  // The factor s for which moving each link of bound b by min(s b^2, b) brings the sum to 1.
+  auto factor = [](double sum, std::vector<double> bounds, bool enclosed) {
+    const double s = ClosureFactor(sum, bounds, enclosed);
+    double moved = 0.0;
+    for (double b : bounds)
+    {
+      moved += ClosureMove(s, b);
+    }
+    return std::make_pair(s, moved);
+  };
+  EXPECT_NEAR(factor(0.9, { 0.5, 0.5 }, true).first, 0.2, 1e-12); // each moves 0.2 x 0.25 = 0.05
+  EXPECT_NEAR(factor(0.9, { 0.5, 0.5 }, true).second, 0.1, 1e-12);
+  EXPECT_NEAR(factor(1.1, { 0.5, 0.5 }, true).second, -0.1, 1e-12);
+  EXPECT_NEAR(factor(1.1, { 0.5, 0.5 }, false).second, -0.1, 1e-12); // a sum above 1 is never physical
+  EXPECT_EQ(factor(0.9, { 0.5, 0.5 }, false).first, 0.0);           // part of the sky may be open
+  EXPECT_NEAR(factor(0.4, { 0.5, 0.5 }, true).second, 0.1, 1e-12);  // raised by at most a quarter of 0.4
+  // Least squares: the larger bound takes 100 times the smaller one's move ...
+  EXPECT_NEAR(factor(0.95, { 0.01, 0.1 }, true).first, 0.05 / 0.0101, 1e-9);
+  // ... until it reaches its bound; then the smaller one takes the rest (water filling).
+  EXPECT_NEAR(factor(0.895, { 0.01, 0.1 }, true).first, 50.0, 1e-9);
+  EXPECT_NEAR(factor(0.895, { 0.01, 0.1 }, true).second, 0.105, 1e-12);
+  // No link moves by more than its bound: 0.11 of the 0.2 asked for.
+  EXPECT_EQ(factor(0.8, { 0.01, 0.1 }, true).first, std::numeric_limits<double>::infinity());
+  EXPECT_NEAR(factor(0.8, { 0.01, 0.1 }, true).second, 0.11, 1e-12);
+  EXPECT_EQ(factor(0.9, {}, true).first, 0.0); // nothing uncertain: nothing to move
+  EXPECT_EQ(factor(0.9, { 0.0 }, true).first, 0.0);
 }
 
 TEST(FormFactorClosure, ProbesFindWhetherTheSceneEnclosesAnElement)

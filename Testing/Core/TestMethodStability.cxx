@@ -178,7 +178,7 @@ TEST(MethodStability, MeshIndependence)
   std::printf("[ measured ] %lld against %lld faces: worst wall or box side FaceCluster %.4f, VolumeCluster %.4f, "
               "Progressive %.4f\n",
     (long long)faces[0], (long long)faces[1], faceWorst, volumeWorst, shotWorst);
-  EXPECT_LT(faceWorst, 0.04);
+  EXPECT_LT(faceWorst, 0.02); // measured 0.68% (1.39% before the reflection weights)
   EXPECT_LT(volumeWorst, 0.02);
   EXPECT_LT(shotWorst, 0.02);
 }

@@ -146,11 +146,11 @@ TEST(SolverStability, UnitsDoNotChangeTheRadiosity)
 TEST(SolverStability, MeshIndependence)
 {
   // The same room and box tessellated at three resolutions (81x apart). The issue asks that the
-  // mean radiosity of every wall and box side agree within 2%. At the default settings: NOT met,
-  // the worst wall or box side differs from the finest by 3.3% (480 faces) and 3.5% (4,320
-  // faces) (3.1% and 2.9% before the emission weight; 9.2% before the form factor closure,
-  // Documentation/stability.md); this guards that size. Met with finer links: at Epsilon 1e-5
-  // and 32 samples per link, 1.15% and 1.51% (1.9% and 2.2% at 1e-5 with 16 samples). The four
+  // mean radiosity of every wall and box side agree within 2%. At the default settings the worst
+  // wall or box side differs from the finest by 1.77% (480 faces) and 1.87% (4,320 faces) with the
+  // reflection weights and the closure's squared share (3.3% and 3.5% before them, 3.1% and 2.9%
+  // before the emission weight; 9.2% before the form factor closure, Documentation/stability.md).
+  // At Epsilon 1e-5 and 32 samples per link, 1.11% and 1.08% (1.15% and 1.51% before). The four
   // box sides are equally lit in the exact answer; their spread within one solve is of the same
   // size, so the differences are the solver's per-region error, not a trend with the mesh.
   std::vector<std::unique_ptr<SolvedScene>> scenes;
@@ -180,7 +180,7 @@ TEST(SolverStability, MeshIndependence)
   };
   for (const double worst : worstAgainstFinest(RadiositySettings()))
   {
-    EXPECT_LT(worst, 0.04);
+    EXPECT_LT(worst, 0.02) << "the issue's 2%";
   }
   RadiositySettings fine = WithEpsilon(1e-5);
   fine.SamplesPerLink = 32;
