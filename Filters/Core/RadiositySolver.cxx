@@ -658,6 +658,28 @@ void RadiositySolver::SampleReflectedRadiosity()
   }
   const int samples = elements.SamplesPerElement;
   this->SampleHolders.resize(static_cast<std::size_t>(count) * samples, -1);
+  // What the search below reads of each element, in one compact array: the elements themselves
+  // are large and scattered, and a million-face scene has thousands of them.
+  this->SampleNodes.resize(count);
+  ParallelFor(
+    count,
+    [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t e = begin; e < end; ++e)
+      {
+        const TransportElement& element = elements[e];
+        SampleNode& node = this->SampleNodes[e];
+        const double length2 = element.NormalSum.squaredNorm();
+        const Vector3 radiosity = length2 > 0.0 ? Vector3(element.Power.transpose() * element.NormalSum / length2)
+          : element.Area > 0.0                  ? Vector3(element.ScalarPower / element.Area)
+                                                : Vector3::Zero();
+        node.Reflected = (radiosity - element.Emission).cwiseMax(0.0).cast<float>();
+        node.Begin = static_cast<std::int32_t>(element.Begin);
+        node.End = static_cast<std::int32_t>(element.End);
+        node.FirstChild = static_cast<std::int32_t>(element.FirstChild);
+        node.ChildCount = element.IsCluster() ? element.ChildCount : 0; // faces: their sub-faces' mean
+      }
+    },
+    this->Settings.ThreadCount, 1024);
   ParallelFor(
     count,
     [&](std::int64_t begin, std::int64_t end) {
@@ -680,13 +702,13 @@ void RadiositySolver::SampleReflectedRadiosity()
           // The deepest element holding the sample: a leaf, or a face (its sub-faces' mean);
           // refinement only opens elements, so the search goes on from the last one found.
           Index at = holders[k] >= 0 ? holders[k] : e;
-          while (elements[at].IsCluster() && !elements[at].IsLeaf())
+          while (this->SampleNodes[at].ChildCount > 0)
           {
-            const TransportElement& node = elements[at];
+            const SampleNode& node = this->SampleNodes[at];
             Index next = -1;
             for (int c = 0; c < node.ChildCount && next < 0; ++c)
             {
-              const TransportElement& child = elements[node.FirstChild + c];
+              const SampleNode& child = this->SampleNodes[node.FirstChild + c];
               next = positions[k] >= child.Begin && positions[k] < child.End ? node.FirstChild + c : -1;
             }
             if (next < 0)
@@ -697,12 +719,7 @@ void RadiositySolver::SampleReflectedRadiosity()
           }
           holders[k] = at;
           uneven = uneven || at != holders[0];
-          const TransportElement& holder = elements[at];
-          const double length2 = holder.NormalSum.squaredNorm();
-          const Vector3 radiosity = length2 > 0.0 ? Vector3(holder.Power.transpose() * holder.NormalSum / length2)
-            : holder.Area > 0.0                   ? Vector3(holder.ScalarPower / holder.Area)
-                                                  : Vector3::Zero();
-          sums[k % SourceKernelShares] += (radiosity - holder.Emission).cwiseMax(0.0).cast<float>();
+          sums[k % SourceKernelShares] += this->SampleNodes[at].Reflected;
           ++counts[k % SourceKernelShares];
         }
         if (!uneven)

@@ -126,6 +126,14 @@ private:
   /// Per element and sample, the element that held the sample at the last
   /// SampleReflectedRadiosity (where the next one starts looking; -1 before the first).
   std::vector<Index> SampleHolders;
+  /// Per element, what that search reads: its reflected radiosity (P^T S / |S|^2 - e), its
+  /// range of faces, and its children (none for leaves and faces).
+  struct SampleNode
+  {
+    Eigen::Vector3f Reflected = Eigen::Vector3f::Zero();
+    std::int32_t Begin = 0, End = 0, FirstChild = -1, ChildCount = 0;
+  };
+  std::vector<SampleNode> SampleNodes;
   /// Per element, the sums over its own links for the closure (filled by every gather).
   std::vector<ClosureSums> BoundSums;
   double Threshold = 0.0; ///< eps times the emitted power
