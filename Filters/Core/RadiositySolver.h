@@ -85,7 +85,6 @@ private:
   void Gather(bool unitRadiosity = false);
   /// Sets every leaf's ClosureFactor from its form factor sum (FormFactorClosure.h).
   void CloseFormFactors();
-  /// After a gather: every leaf's ClosureIrradiance, from the uncertain irradiance of its links.
   /// The sums over links of what the closure moves: their bounds (as form factors), squared
   /// bounds, and each times its source's radiosity; the largest bound.
   struct ClosureSums
@@ -98,7 +97,8 @@ private:
         this->Linear + o.Linear, this->Squared + o.Squared };
     }
   };
-  /// Sets the closure's irradiance of the leaves below e (`above`: the sums over e's ancestors).
+  /// After a gather: the ClosureIrradiance of the leaves below e, from the links reaching each
+  /// (`above`: the sums over e's ancestors).
   void ApplyClosure(Index e, const ClosureSums& above);
   /// Calls visit(bound, source radiosity) for each link the gather takes light from into the
   /// element (its own links and its open self link): the links the closure moves.
