@@ -31,6 +31,17 @@ Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
 }
 
 /// An element's mean irradiance per channel, from its scalar power (0 where it reflects nothing).
+/// The radiosity an element's power vector carries (P = S B, so P^T S / |S|^2), or its scalar
+/// mean where S vanishes (a closed cluster); zero without area. What its links and its self link
+/// send, and what the reflection weights sample.
+Vector3 CarriedRadiosity(const TransportElement& element)
+{
+  const double length2 = element.NormalSum.squaredNorm();
+  return length2 > 0.0     ? Vector3(element.Power.transpose() * element.NormalSum / length2)
+    : element.Area > 0.0   ? Vector3(element.ScalarPower / element.Area)
+                           : Vector3::Zero();
+}
+
 Vector3 MeanIrradiance(const TransportElement& element)
 {
   Vector3 irradiance = Vector3::Zero();
@@ -388,10 +399,8 @@ void RadiositySolver::Gather(bool unitRadiosity)
           // so the mean over its faces receives F B.
           const double selfFormFactor = r.SelfErrorFactor / r.Area;
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
-          // The radiosity the power vector carries (P = S B), as the links from it do.
-          const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones())
-            : meanNormalLength > 0.0              ? Vector3(r.Power.transpose() * r.NormalSum / r.NormalSum.squaredNorm())
-                                                  : Vector3(r.ScalarPower / r.Area);
+          // The radiosity the power vector carries, as the links from it do.
+          const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones()) : CarriedRadiosity(r);
           bound(selfFormFactor, radiosity); // the whole self transfer is an estimate
           if (scalar)
           {
@@ -516,9 +525,7 @@ void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
   {
     // The whole self transfer is an estimate: its bound is the form factor itself, and it
     // carries the radiosity the power vector does (as the gather sends it).
-    const double length2 = r.NormalSum.squaredNorm();
-    visit(r.SelfErrorFactor / r.Area,
-      length2 > 0.0 ? Vector3(r.Power.transpose() * r.NormalSum / length2) : Vector3(r.ScalarPower / r.Area));
+    visit(r.SelfErrorFactor / r.Area, CarriedRadiosity(r));
   }
 }
 
@@ -668,11 +675,7 @@ void RadiositySolver::SampleReflectedRadiosity()
       {
         const TransportElement& element = elements[e];
         SampleNode& node = this->SampleNodes[e];
-        const double length2 = element.NormalSum.squaredNorm();
-        const Vector3 radiosity = length2 > 0.0 ? Vector3(element.Power.transpose() * element.NormalSum / length2)
-          : element.Area > 0.0                  ? Vector3(element.ScalarPower / element.Area)
-                                                : Vector3::Zero();
-        node.Reflected = (radiosity - element.Emission).cwiseMax(0.0).cast<float>();
+        node.Reflected = (CarriedRadiosity(element) - element.Emission).cwiseMax(0.0).cast<float>();
         node.Begin = static_cast<std::int32_t>(element.Begin);
         node.End = static_cast<std::int32_t>(element.End);
         node.FirstChild = static_cast<std::int32_t>(element.FirstChild);
