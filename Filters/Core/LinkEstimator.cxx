@@ -219,10 +219,9 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     }
   }
 
-  if (this->VolumeClustering && s.Kind == ElementKind::VolumeCluster)
-  {
-    // The source's mean radiosity along the light's direction, calibrated on the receiver's
-    // samples clipped by their own normals (see Estimate's documentation).
+  // The source's mean radiosity along the light's direction, calibrated on the receiver's
+  // samples clipped by their own normals (see Estimate's documentation).
+  auto meanRadiosityLink = [&](double emissionWeight) {
     const Vector3 centroids = s.Centroid - r.Centroid;
     const Vector3 direction = lightDirection.norm() > 0.0 ? Vector3(lightDirection.normalized())
       : centroids.norm() > 0.0                             ? Vector3(centroids.normalized())
@@ -238,8 +237,8 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     const double gain = std::min(s.Area * kernel / (visibility * std::max(clipped, 0.05)), 1.0 / visibility);
     link.Transport = gain * direction;
     link.Visibility = static_cast<float>(visibility);
-    const double meanEmission = s.Emission.mean();
-    link.EmissionWeight = EmissionWeight(emissionSeen, sum, meanEmission);
+    link.CarriesMeanRadiosity = true;
+    link.EmissionWeight = static_cast<float>(emissionWeight);
     double shadingError = 0.0;
     for (int k = 0; k < n; ++k)
     {
@@ -249,6 +248,10 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     shadingError /= n;
     link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
     return estimate;
+  };
+  if (volumeSource)
+  {
+    return meanRadiosityLink(EmissionWeight(emissionSeen, sum, s.Emission.mean()));
   }
 
   if (this->Mode == TransferMode::Scalar)
@@ -285,18 +288,21 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     // each face by its own orientation.
     scale2 = kernel / (visibility * facingProduct);
   }
-  else if (distance > 0.0 && (distance > r.Radius + s.Radius || lengthS > 0.05))
+  else if (s.IsCluster())
   {
-    // The elements barely face each other on average (neighbours on a curved surface, closed
-    // or folded clusters): the point form; the shading error below says how far it is from
-    // the samples.
+    // The elements barely face each other on average (neighbours on a curved surface, the rim
+    // of a cap seen from the side, closed or folded clusters): m^T P nearly vanishes though
+    // the samples see light, and links like these sent a sphere's walls 3% too little. The
+    // link carries the source's mean radiosity instead, as from a volume cluster.
+    return meanRadiosityLink(link.EmissionWeight);
+  }
+  else if (distance > 0.0)
+  {
+    // A face barely facing a curved receiver (its power vector is exact: S = A n): the point
+    // form; the shading error below says how far it is from the samples.
     direction = centroids / distance;
     scale2 = 1.0 / (Pi * distance * distance);
   }
-  // Otherwise a closed source overlaps the receiver in space (a box inside the room's cluster)
-  // and no single direction describes the exchange; without the bound below its power vector
-  // would be multiplied by 1 / distance^2. The link carries nothing and its error is what the
-  // samples say it should carry, so it is refined as soon as that matters.
   // A face along m receives |m|^2 |P| from a source of power vector P, and a leaf's |P| is at
   // most |S| max(B): |m|^2 |S| <= 1 keeps that within the source's radiosity.
   const double sourceLength = s.NormalSum.norm();
@@ -323,22 +329,25 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   return estimate;
 }
 
-float LinkEstimator::SelfErrorFactor(Index element, std::int64_t& rays) const
+SelfLinkEstimate LinkEstimator::SelfLink(Index element) const
 {
   const TransportElement& e = this->Elements[element];
+  SelfLinkEstimate estimate;
   if (e.Area <= 0.0)
   {
-    return 0.0f;
+    return estimate;
   }
   if (e.Kind == ElementKind::VolumeCluster || e.Kind == ElementKind::BothSides)
   {
     // Separate pieces: a few samples can easily miss the pairs that see each other (a lamp
     // over a small object), so a volume cluster's self link is always refined.
-    return std::numeric_limits<float>::max();
+    estimate.ErrorFactor = std::numeric_limits<float>::max();
+    return estimate;
   }
-  // Twice the samples of a link: a folded cluster's self transfer hides in the pairs that
-  // cross the fold.
-  const int n = std::min(2 * this->Samples, MaximumSamples);
+  // Four times the samples of a link: a folded cluster's self transfer hides in the pairs that
+  // cross the fold, and whether any pair faces another decides the error below. Only facing
+  // pairs cast rays, so a convex cluster's pairs cost no rays at all.
+  const int n = std::min(4 * this->Samples, MaximumSamples);
   std::array<Vector3, MaximumSamples> x, nx, y, ny;
   std::array<int, MaximumSamples> order;
   this->Elements.Sample(element, n, Hash(this->Seed, element, element, 3), x.data(), nx.data());
@@ -357,7 +366,7 @@ float LinkEstimator::SelfErrorFactor(Index element, std::int64_t& rays) const
     const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
     if (cosR > 0.0 && cosS > 0.0)
     {
-      ++rays;
+      ++estimate.Rays;
       if (!this->Rays.Occluded(x[k], y[order[k]]))
       {
         sum += cosR * cosS / (Pi * r2);
@@ -365,10 +374,16 @@ float LinkEstimator::SelfErrorFactor(Index element, std::int64_t& rays) const
     }
   }
   // The light a cluster sends to itself never exceeds what does not leave through its
-  // opening (exact for a spherical cap): F_self <= 1 - |S| / A. Near a fold the point pairs
-  // have a heavy tail; this keeps one unlucky pair from claiming more.
-  const double selfFormFactor = std::min(e.Area * sum / n, std::max(0.0, 1.0 - e.NormalSum.norm() / e.Area));
-  return static_cast<float>(e.Area * selfFormFactor);
+  // opening: F_self <= 1 - |S| / A. Near a fold the point pairs have a heavy tail; this keeps
+  // one unlucky pair from claiming more.
+  const double opening = std::max(0.0, 1.0 - e.NormalSum.norm() / e.Area);
+  const double sampled = std::min(e.Area * sum / n, opening);
+  estimate.Transfer = static_cast<float>(e.Area * sampled);
+  // Where some pairs face each other the cluster folds towards itself, and the bound is its
+  // error: the pairs across the fold are too few to trust the sample. Where none do it is
+  // convex (a cap, the corner of a box), and the sample's zero stands.
+  estimate.ErrorFactor = static_cast<float>(e.Area * (estimate.Rays > 0 ? opening : sampled));
+  return estimate;
 }
 
 } // namespace fcr

@@ -10,6 +10,16 @@
 namespace fcr
 {
 
+/// A cluster's self link: what it carries and how wrong leaving it unrefined may be.
+struct SelfLinkEstimate
+{
+  /// A F_self: the cluster's area times its sampled self form factor.
+  float Transfer = 0.0f;
+  /// Per unit radiosity, the most the self transfer can be: A (1 - |S| / A).
+  float ErrorFactor = 0.0f;
+  std::int64_t Rays = 0;
+};
+
 struct LinkEstimate
 {
   TransportLink Link;
@@ -35,13 +45,16 @@ public:
   ///   K = max(0, n_x . w) max(0, -n_y . w) / (pi r^2), w the unit direction from x to y.
   /// Rays between the pairs give the visibility. The transport vector points along the
   /// centroids and is scaled so the vector transfer between the elements' mean normals equals
-  /// the pairs' mean kernel (the point form where the mean normals barely face each other);
+  /// the pairs' mean kernel (where they barely face each other, the point form from a face and
+  /// from a cluster a mean-radiosity link as from a volume cluster, below);
   /// its form factor never exceeds min(1, A_source / A_receiver), and no face may receive more
   /// than the source's radiosity. The error factor, times the source's radiosity, is the
   /// link's error in power (BFA):  A_r A_s (max K - min K + mean |vector prediction - K|),
   /// where the vector's prediction at each receiver sample uses that sample's own normal.
   ///
-  /// With volume clustering, a link from a volume cluster instead carries m = g d, d the
+  /// With volume clustering, a link from a volume cluster (and always, a link from a face
+  /// cluster whose mean normal and the receiver's barely face each other, where m^T P nearly
+  /// vanishes though the samples see light) instead carries m = g d, d the
   /// direction the light arrives from, and delivers E = v m B to the receiver, B the cluster's
   /// mean radiosity (its scalar power over its area): the cluster's faces' orientations enter
   /// through the sampled kernel, not through a power vector that cancels over a closed or
@@ -49,10 +62,15 @@ public:
   /// faces will be, receive the pairs' mean kernel; g v <= 1, so no face receives more than B.
   LinkEstimate Estimate(Index receiver, Index source) const;
 
-  /// For a cluster's self link: A times its self form factor (sampled over pairs of its own
-  /// points, at most 1 - |S| / A), i.e. its error per unit radiosity if the self link were
-  /// left out. Volume clusters get the largest float: their self links are always refined.
-  float SelfErrorFactor(Index element, std::int64_t& rays) const;
+  /// For a cluster's self link: A times its self form factor, sampled over pairs of its own
+  /// points and at most 1 - |S| / A (what does not leave through the cluster's opening, exact
+  /// for a spherical cap). The error factor is A times that bound wherever some pair faces
+  /// another (the cluster folds towards itself), not the sample: the self light hides in the
+  /// few pairs across the fold, and pairs that all missed them closed self links for good;
+  /// in a black room a torus sent itself 2.3% of its emission instead of 12.6%
+  /// (Documentation/solver.md, "Self links"). Where no pair faces another (a convex cluster)
+  /// it is the sample. Volume clusters get the largest float: their self links are always refined.
+  SelfLinkEstimate SelfLink(Index element) const;
 
 private:
   const TransportElements& Elements;

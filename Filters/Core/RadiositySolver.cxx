@@ -193,7 +193,7 @@ bool RadiositySolver::DecideSelf(Index e, std::vector<Pending>& next)
   const double error = this->SourceRadiosity(e) * elements[e].SelfErrorFactor;
   if (error <= this->Threshold)
   {
-    elements[e].SelfLinkOpen = elements[e].SelfErrorFactor > 0.0f;
+    elements[e].SelfLinkOpen = elements[e].SelfErrorFactor > 0.0f; // decided again as its light grows
     return false;
   }
   // Refining a self link links every pair of children, and each child cluster to itself;
@@ -251,16 +251,14 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   // Breadth first: estimate a whole generation of new links in parallel (samples and rays are
   // the cost), then decide them in order, so the result does not depend on the thread count.
   std::vector<LinkEstimate> estimates;
-  std::vector<float> selfFactors;
-  std::vector<std::int64_t> selfRays;
+  std::vector<SelfLinkEstimate> selfLinks;
   while (!next.empty())
   {
     std::vector<Pending> current;
     current.swap(next);
     const std::int64_t count = static_cast<std::int64_t>(current.size());
     estimates.assign(count, LinkEstimate());
-    selfFactors.assign(count, 0.0f);
-    selfRays.assign(count, 0);
+    selfLinks.assign(count, SelfLinkEstimate());
     ParallelFor(
       count,
       [&](std::int64_t begin, std::int64_t end) {
@@ -269,7 +267,7 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
           const Pending& p = current[i];
           if (p.Receiver == p.Source)
           {
-            selfFactors[i] = this->Estimator->SelfErrorFactor(p.Receiver, selfRays[i]);
+            selfLinks[i] = this->Estimator->SelfLink(p.Receiver);
           }
           else
           {
@@ -283,8 +281,9 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
       const Pending& p = current[i];
       if (p.Receiver == p.Source)
       {
-        this->Stats.RaysCast += selfRays[i];
-        elements[p.Receiver].SelfErrorFactor = selfFactors[i];
+        this->Stats.RaysCast += selfLinks[i].Rays;
+        elements[p.Receiver].SelfTransfer = selfLinks[i].Transfer;
+        elements[p.Receiver].SelfErrorFactor = selfLinks[i].ErrorFactor;
         splits += this->DecideSelf(p.Receiver, next);
       }
       else
@@ -314,7 +313,6 @@ void RadiositySolver::Gather(bool unitRadiosity)
 {
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
-  const bool volumeClustering = this->Settings.VolumeClustering;
   this->BoundSums.resize(elements.Count());
   ParallelFor(
     elements.Count(),
@@ -362,14 +360,16 @@ void RadiositySolver::Gather(bool unitRadiosity)
             continue; // the source lies behind this flat receiver
           }
           Vector3 toward = Vector3::Zero();
-          if (volumeClustering && s.Kind == ElementKind::VolumeCluster)
+          if (link.CarriesMeanRadiosity)
           {
-            // E = v m B (LinkEstimator), B with the emission the link's samples see.
+            // E = v m B (LinkEstimator), B with the emission and the reflected light the link's
+            // samples see (as below).
             if (s.Area > 0.0)
             {
-              toward = unitRadiosity
-                ? Vector3(Vector3::Ones())
-                : Vector3((s.ScalarPower / s.Area + (link.EmissionWeight - 1.0) * s.Emission).cwiseMax(0.0));
+              const Vector3 reflected = s.ScalarPower / s.Area - s.Emission;
+              toward = unitRadiosity ? Vector3(Vector3::Ones())
+                                     : Vector3((reflected.cwiseProduct(this->ReflectionWeight(link)) +
+                                                 link.EmissionWeight * s.Emission).cwiseMax(0.0));
             }
           }
           else if (unitRadiosity)
@@ -395,9 +395,9 @@ void RadiositySolver::Gather(bool unitRadiosity)
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
         {
           // An open self link carries the light a curved cluster sends to itself as its
-          // sampled form factor F = SelfErrorFactor / A, along the cluster's normal and scaled
+          // sampled form factor F = SelfTransfer / A, along the cluster's normal and scaled
           // so the mean over its faces receives F B.
-          const double selfFormFactor = r.SelfErrorFactor / r.Area;
+          const double selfFormFactor = r.SelfTransfer / r.Area;
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
           // The radiosity the power vector carries, as the links from it do.
           const Vector3 radiosity = unitRadiosity ? Vector3(Vector3::Ones()) : CarriedRadiosity(r);
@@ -525,7 +525,7 @@ void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
   {
     // The whole self transfer is an estimate: its bound is the form factor itself, and it
     // carries the radiosity the power vector does (as the gather sends it).
-    visit(r.SelfErrorFactor / r.Area, CarriedRadiosity(r));
+    visit(r.SelfTransfer / r.Area, CarriedRadiosity(r));
   }
 }
 
@@ -934,8 +934,10 @@ bool RadiositySolver::Solve(const Progress& progress)
   this->PushPull(TransportElements::Root, DirectionalIrradiance());
   if (elements[TransportElements::Root].IsCluster())
   {
-    elements[TransportElements::Root].SelfErrorFactor =
-      this->Estimator->SelfErrorFactor(TransportElements::Root, this->Stats.RaysCast);
+    const SelfLinkEstimate self = this->Estimator->SelfLink(TransportElements::Root);
+    this->Stats.RaysCast += self.Rays;
+    elements[TransportElements::Root].SelfTransfer = self.Transfer;
+    elements[TransportElements::Root].SelfErrorFactor = self.ErrorFactor;
     elements[TransportElements::Root].SelfLinkOpen = true;
   }
   this->Stats.SetupSeconds = SecondsSince(start);

@@ -43,6 +43,10 @@ struct TransportLink
   /// The link's error per unit radiosity of its source (area^2 times kernel spread).
   float ErrorFactor = 0.0f;
   bool PartlyOccluded = false;
+  /// The link delivers E = v m B, B the source's mean radiosity (with the weights below), not
+  /// v m max(0, -m . P): links from volume clusters under volume clustering, and links from face
+  /// clusters whose mean normal barely faces the receiver (LinkEstimator::Estimate).
+  bool CarriesMeanRadiosity = false;
   /// How much of its source's emission the link carries: the emission its visible sample
   /// pairs see (kernel-weighted) over the mean at the source's samples; exactly 1 where those
   /// all lie on faces of one emission. A lamp fills part of its cluster, and a cluster sending
@@ -76,6 +80,8 @@ struct TransportElement
   std::uint16_t Level = 0; ///< depth below the root of the element hierarchy
   /// A self link is open: light the element sends to itself still awaits refinement.
   bool SelfLinkOpen = false;
+  /// The open self link's A F_self and error factor (LinkEstimator::SelfLink).
+  float SelfTransfer = 0.0f;
   float SelfErrorFactor = 0.0f;
 
   Index Parent = -1;

@@ -150,7 +150,7 @@ TEST(RadiositySolver, EnergyBalanceInAClosedRoom)
 TEST(RadiositySolver, EnergyBalanceAtTheDefaultEpsilon)
 {
   // Closed rooms at the default Epsilon, each once a way to lose or make light (measured now:
-  // +0.19%, -0.15%, -0.19%, -0.54%; Documentation/solver.md, "Energy balance"):
+  // +0.18%, -0.24%, -0.23%, -0.40%; Documentation/solver.md, "Energy balance"):
   // - Room(8) (floating box, red wall): 0.60% before the emission weight, 0.15% with it, +0.67%
   //   with the reflection weights and the closure's old share (in proportion to the bounds);
   // - the empty room lit directly (rho 0), so every link from the lamp's clusters counts: it
@@ -163,7 +163,8 @@ TEST(RadiositySolver, EnergyBalanceAtTheDefaultEpsilon)
   // - a black box floating in the room: links from it were never refined, so the walls' form
   //   factor sums looked short and the closure filled them with the other links' light, +9.6%
   //   (+10.5% with the weight alone; ClosureRadiosityFloor), -0.28% with the floor; -0.54% with
-  //   the reflection weights and the squared share: over the issue's 0.5%, guarded at 0.6%.
+  //   the reflection weights and the squared share, -0.40% with the self links' bound and the
+  //   mean-radiosity links (LinkEstimator::SelfLink, TransportLink::CarriesMeanRadiosity).
   auto residual = [](SolvedScene& scene, const char* what) {
     const RadiosityStatistics& s = scene.Solve().Statistics();
     Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
@@ -194,16 +195,16 @@ TEST(RadiositySolver, EnergyBalanceAtTheDefaultEpsilon)
   {
     black.Materials.Reflectance[f].setZero();
   }
-  EXPECT_LT(residual(black, "room with a black box: (absorbed - emitted) / emitted"), 0.006);
+  EXPECT_LT(residual(black, "room with a black box: (absorbed - emitted) / emitted"), 0.005);
 }
 
 TEST(RadiositySolver, EnergyBalanceInTheHardClosedScenesAtEpsilon1e5)
 {
   // Closed scenes once furthest from balance at the default Epsilon (Documentation/solver.md,
   // "Energy balance"): a box standing on a coarse floor (-0.84% before the reflection weights,
-  // -0.57% now), the mesh-independence room at 38,880 faces (+0.93%, +0.03% now), the black box
-  // (-0.54% now). At Epsilon 1e-5: -0.31%, +0.03% and -0.22% (-0.24%, +0.30% and -0.08% before;
-  // by hand, the box on a 16-square floor -0.36%, the torus room -0.59%, over the issue's 0.5%).
+  // -0.41% now), the mesh-independence room at 38,880 faces (+0.93%, -0.05% now), the black box
+  // (-0.40% now). At Epsilon 1e-5: -0.31%, +0.05% and -0.26% (-0.24%, +0.30% and -0.08% before
+  // the reflection weights).
   auto residual = [](SolvedScene scene, const char* what) {
     const RadiosityStatistics& s = scene.Solve(WithEpsilon(1e-5)).Statistics();
     Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
@@ -242,13 +243,45 @@ TEST(RadiositySolver, EnergyBalanceAroundAClosedCurvedObject)
   Measured("torus room: energy residual at Epsilon 1e-4", coarse, *scene.Solver);
   const double fine = scene.Solve(WithEpsilon(3e-5)).Statistics().EnergyResidual;
   Measured("torus room: energy residual at Epsilon 3e-5", fine, *scene.Solver);
-  // Measured: -0.53% at 1e-4 and -0.70% at 3e-5 with the reflection weights and the closure's
-  // squared share (FormFactorClosure.h); +0.21% and +0.10% before them (+1.33% with the weights
-  // and the old share); 0.04% and 0.06% before the emission weight and the closure's radiosity
-  // floor; 3.9% and 3.0% without the closure, 6.2% and 3.7% before the clustering's costs were
-  // rounded. The issue asks 0.5% in any closed scene: not met here, guarded at 0.6% and 0.75%.
-  EXPECT_LT(coarse, 0.006);
-  EXPECT_LT(fine, 0.0075);
+  // Measured: +0.11% at 1e-4 and +0.07% at 3e-5 since self links of folded clusters are
+  // refined by their bound and grazing links carry their source's mean radiosity
+  // (LinkEstimator::SelfLink, TransportLink::CarriesMeanRadiosity); -0.53% and -0.70% before,
+  // with the reflection weights and the closure's squared share (FormFactorClosure.h); +0.21%
+  // and +0.10% before those; 3.9% and 3.0% without the closure, 6.2% and 3.7% before the
+  // clustering's costs were rounded.
+  EXPECT_LT(coarse, 0.005);
+  EXPECT_LT(fine, 0.005);
+}
+
+TEST(RadiositySolver, EnergyBalanceOfAnEmittingObjectInABlackRoom)
+{
+  // An object emitting evenly in a black room (rho 0 everywhere): all its light must land on
+  // the walls or on itself. A closed object's power vector cancels, so what it sends depends
+  // on the links' samples alone. Measured at the default Epsilon (Documentation/solver.md,
+  // "Self links"): the sphere (convex) -1.1% (-3.1% before grazing links carried their
+  // source's mean radiosity), the bumpy torus -5.0% (-12.6% before: it sent itself 2.3% of its
+  // emission instead of 12.6%, as self links whose samples all missed the fold were closed).
+  // The issue's 0.5% is not met here; the guards would catch either old behaviour.
+  auto residual = [](TriangleMesh object, const char* what) {
+    TriangleMesh room = Cube(16);
+    Flip(room);
+    for (Vector3& p : room.Points)
+    {
+      p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
+    }
+    const Index walls = room.FaceCount();
+    Append(room, object, Vector3(0.0, 0.0, 1.2));
+    SolvedScene scene(std::move(room), Vector3::Zero());
+    for (Index f = walls; f < scene.Mesh.FaceCount(); ++f)
+    {
+      scene.Materials.Emission[f] = Vector3::Ones();
+    }
+    const RadiosityStatistics& s = scene.Solve().Statistics();
+    Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
+    return s.EnergyResidual;
+  };
+  EXPECT_LT(residual(IcoSphere(4, 0.8), "emitting sphere, 5,120 faces: (absorbed - emitted) / emitted"), 0.02);
+  EXPECT_LT(residual(BumpyTorus(70), "emitting torus, 19,600 faces: (absorbed - emitted) / emitted"), 0.07);
 }
 
 TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
