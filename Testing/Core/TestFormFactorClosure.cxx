@@ -50,7 +50,7 @@ std::array<double, 2> RoomFormFactorSums(bool closure)
 
 } // namespace
 
-TEST(FormFactorClosure, ShareClosesEnclosedLeavesAndCapsTheOthers)
+TEST(FormFactorClosure, LeastSquaresMoveClosesEnclosedLeavesWithinEachBound)
 {
   // The factor s for which moving each link of bound b by min(s b^2, b) brings the sum to 1.
   auto factor = [](double sum, std::vector<double> bounds, bool enclosed) {

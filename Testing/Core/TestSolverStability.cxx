@@ -147,10 +147,12 @@ TEST(SolverStability, MeshIndependence)
 {
   // The same room and box tessellated at three resolutions (81x apart). The issue asks that the
   // mean radiosity of every wall and box side agree within 2%. At the default settings the worst
-  // wall or box side differs from the finest by 1.77% (480 faces) and 1.87% (4,320 faces) with the
-  // reflection weights and the closure's squared share (3.3% and 3.5% before them, 3.1% and 2.9%
-  // before the emission weight; 9.2% before the form factor closure, Documentation/stability.md).
-  // At Epsilon 1e-5 and 32 samples per link, 1.11% and 1.08% (1.15% and 1.51% before). The four
+  // wall or box side differs from the finest by 1.01% (480 faces) and 0.56% (4,320 faces) since
+  // folded clusters' self links are refined by their bound and grazing links carry their
+  // source's mean radiosity; 1.77% and 1.87% with the reflection weights and the closure's
+  // squared share before that (3.3% and 3.5% before them, 3.1% and 2.9% before the emission
+  // weight; 9.2% before the form factor closure, Documentation/stability.md). At Epsilon 1e-5 and
+  // 32 samples per link, 0.64% and 0.21% (1.11% and 1.08%, and 1.15% and 1.51%, before). The four
   // box sides are equally lit in the exact answer; their spread within one solve is of the same
   // size, so the differences are the solver's per-region error, not a trend with the mesh.
   std::vector<std::unique_ptr<SolvedScene>> scenes;
@@ -178,14 +180,15 @@ TEST(SolverStability, MeshIndependence)
     }
     return worst;
   };
+  // Guarded at 1.5% and 1%, inside the issue's 2%: the state before would fail both.
   for (const double worst : worstAgainstFinest(RadiositySettings()))
   {
-    EXPECT_LT(worst, 0.02) << "the issue's 2%";
+    EXPECT_LT(worst, 0.015) << "the issue asks 2%";
   }
   RadiositySettings fine = WithEpsilon(1e-5);
   fine.SamplesPerLink = 32;
   for (const double worst : worstAgainstFinest(fine))
   {
-    EXPECT_LT(worst, 0.02) << "the issue's 2%";
+    EXPECT_LT(worst, 0.01) << "the issue asks 2%";
   }
 }
