@@ -30,7 +30,6 @@ Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
   return rho.cwiseProduct(h) + e;
 }
 
-/// An element's mean irradiance per channel, from its scalar power (0 where it reflects nothing).
 /// The radiosity an element's power vector carries (P = S B, so P^T S / |S|^2), or its scalar
 /// mean where S vanishes (a closed cluster); zero without area. What its links and its self link
 /// send, and what the reflection weights sample.
@@ -42,6 +41,7 @@ Vector3 CarriedRadiosity(const TransportElement& element)
                            : Vector3::Zero();
 }
 
+/// An element's mean irradiance per channel, from its scalar power (0 where it reflects nothing).
 Vector3 MeanIrradiance(const TransportElement& element)
 {
   Vector3 irradiance = Vector3::Zero();
@@ -333,6 +333,12 @@ void RadiositySolver::Gather(bool unitRadiosity)
         };
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
+        // What a link carries of its source's light, split into the part that is emitted and the
+        // reflected rest: each counts as much as the link's samples see of it
+        // (TransportLink::EmissionWeight, TransportLink::SourceKernels).
+        auto weighed = [&](const TransportLink& link, const Vector3& reflected, const Vector3& emitted) {
+          return Vector3((reflected.cwiseProduct(this->ReflectionWeight(link)) + link.EmissionWeight * emitted).cwiseMax(0.0));
+        };
         for (const TransportLink& link : r.Links)
         {
           const TransportElement& s = elements[link.Source];
@@ -343,9 +349,8 @@ void RadiositySolver::Gather(bool unitRadiosity)
             {
               gathered.Used |= 1u;
               const Vector3 emitted = s.Area * s.Emission;
-              const Vector3 power = unitRadiosity ? Vector3(Vector3::Constant(s.Area))
-                                                  : Vector3(((s.ScalarPower - emitted).cwiseProduct(this->ReflectionWeight(link)) +
-                                                      link.EmissionWeight * emitted).cwiseMax(0.0));
+              const Vector3 power =
+                unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : weighed(link, s.ScalarPower - emitted, emitted);
               gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
               if (r.Area > 0.0)
               {
@@ -362,14 +367,11 @@ void RadiositySolver::Gather(bool unitRadiosity)
           Vector3 toward = Vector3::Zero();
           if (link.CarriesMeanRadiosity)
           {
-            // E = v m B (LinkEstimator), B with the emission and the reflected light the link's
-            // samples see (as below).
+            // E = v m B (LinkEstimator), B the source's mean radiosity.
             if (s.Area > 0.0)
             {
-              const Vector3 reflected = s.ScalarPower / s.Area - s.Emission;
               toward = unitRadiosity ? Vector3(Vector3::Ones())
-                                     : Vector3((reflected.cwiseProduct(this->ReflectionWeight(link)) +
-                                                 link.EmissionWeight * s.Emission).cwiseMax(0.0));
+                                     : weighed(link, s.ScalarPower / s.Area - s.Emission, s.Emission);
             }
           }
           else if (unitRadiosity)
@@ -378,13 +380,9 @@ void RadiositySolver::Gather(bool unitRadiosity)
           }
           else
           {
-            // The emission part of the power vector, S e, counts as much as the link's samples
-            // see of it (TransportLink::EmissionWeight), and the reflected rest as much as they
-            // see of the reflected light (TransportLink::SourceKernels).
+            // -(P^T m), of which the emission part is -(S . m) e.
             const double facing = s.NormalSum.dot(m);
-            const Vector3 reflected = -(s.Power.transpose() * m) + facing * s.Emission;
-            toward = (reflected.cwiseProduct(this->ReflectionWeight(link)) -
-              link.EmissionWeight * facing * s.Emission).cwiseMax(0.0);
+            toward = weighed(link, -(s.Power.transpose() * m) + facing * s.Emission, -facing * s.Emission);
           }
           gathered.Add(m, link.Visibility * toward);
           if (s.Area > 0.0 && r.Area > 0.0)
