@@ -45,6 +45,16 @@ void Pairing(int count, std::uint64_t seed, std::array<int, LinkEstimator::Maxim
   }
 }
 
+/// A cluster whose mean normal is shorter than this (|S| / A: its faces point every way, as the
+/// leaves of a tree or a pile of pebbles) receives along a calibration on its samples' clipped
+/// cosines, mean max(0, n_k . d), not along its mean normal: the post-processing shades each
+/// face by max(n_f . E, 0), which for scattered faces adds far more than the mean normal's
+/// cosine allows, and the tree's leaves in a closed room came out 16% too bright (per-face L2
+/// 0.106). For a flat receiver the two calibrations agree; for smooth curved ones (a torus
+/// patch) the clipped one fell short where light arrives from several sides, and the closed
+/// torus room lost 0.5% of its light (Documentation/solver.md, "Scattered receivers").
+constexpr double ScatteredNormalLength = 0.5;
+
 /// The emission the link's visible pairs see (kernel-weighted), over `meanEmission`: the mean at the
 /// source's samples (face clusters), or over the whole source (volume clusters, HRVC).
 float EmissionWeight(double emittingKernelSum, double kernelSum, double meanEmission)
@@ -285,8 +295,18 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   {
     // Calibrated: between the mean normals the vector delivers exactly the sampled mean, so
     // the area-weighted mean over the receiver's faces is unbiased; max(n . E, 0) then shades
-    // each face by its own orientation.
-    scale2 = kernel / (visibility * facingProduct);
+    // each face by its own orientation. A scattered receiver (ScatteredNormalLength) is
+    // calibrated on its samples' own clipped cosines instead, as the faces will be shaded.
+    double clippedCosine = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      clippedCosine += std::max(0.0, nx[k].dot(direction));
+    }
+    // (Where both mean normals face away, facingProduct > 0 though, the mean normal's stays.)
+    const double meanCosine = meanNormalR.dot(direction);
+    const double receiverCosine =
+      meanCosine > 0.0 && lengthR < ScatteredNormalLength ? std::max(meanCosine, clippedCosine / n) : meanCosine;
+    scale2 = kernel / (visibility * receiverCosine * -meanNormalS.dot(direction));
   }
   else if (s.IsCluster())
   {

@@ -45,8 +45,9 @@ public:
   ///   K = max(0, n_x . w) max(0, -n_y . w) / (pi r^2), w the unit direction from x to y.
   /// Rays between the pairs give the visibility. The transport vector points along the
   /// centroids and is scaled so the vector transfer between the elements' mean normals equals
-  /// the pairs' mean kernel (where they barely face each other, the point form from a face and
-  /// from a cluster a mean-radiosity link as from a volume cluster, below);
+  /// the pairs' mean kernel (for a scattered receiver, |S| / A < 0.5, its samples' own clipped
+  /// cosines take the place of its mean normal; where they barely face each other, the point
+  /// form from a face and from a cluster a mean-radiosity link as from a volume cluster, below);
   /// its form factor never exceeds min(1, A_source / A_receiver), and no face may receive more
   /// than the source's radiosity. The error factor, times the source's radiosity, is the
   /// link's error in power (BFA):  A_r A_s (max K - min K + mean |vector prediction - K|),

@@ -14,11 +14,15 @@ from pipelines import solve, statistic, with_hierarchy
 
 # Measured (errors are deterministic; the reference's own noise L1 0.017 / 0.018), with the form
 # factor closure (which counts only the lit sides of one-sided faces as enclosing):
-#   pebbles (300, 4,000 faces):   FaceCluster L1 0.082, VolumeCluster 0.141
-#   tree (2,000 leaves, 2,768 faces): FaceCluster L1 0.039, VolumeCluster 0.043
+#   pebbles (300, 4,000 faces):   FaceCluster L1 0.082, VolumeCluster 0.093 (L2 0.121, 0.122)
+#   tree (2,000 leaves, 2,768 faces): FaceCluster L1 0.037, VolumeCluster 0.041 (L2 0.076, 0.076)
+# since scattered receivers are calibrated on their samples' clipped cosines (LinkEstimator.cxx,
+# ScatteredNormalLength); before, VolumeCluster 0.141 (L2 0.622) and 0.043 (0.116), FaceCluster
+# on the tree 0.042 (0.106).
 # (before the closure 0.046 and 0.048; with a closure that took the leaves' backs for enclosing
 # walls, 0.088 and 0.078: this test found that).
 BOUNDS = {"pebbles": 0.10, "tree": 0.06}
+L2_BOUNDS = {"pebbles": 0.14, "tree": 0.09}  # the tree's overlit leaves gave 0.106
 MARGIN = 0.005  # FaceCluster may trail VolumeCluster by this much at most
 
 
@@ -46,6 +50,7 @@ class SpaceFilling(unittest.TestCase):
             print(f"{name} ({mesh.GetNumberOfCells()} faces), {method}: L1 {e.l1:.4f}, L2 {e.l2:.4f} "
                   f"(reference noise L1 {e.reference_noise_l1:.4f}); {statistic(solver.GetOutput(), 'Links')} links")
         self.assertLess(errors["FaceCluster"].l1, BOUNDS[name])
+        self.assertLess(errors["FaceCluster"].l2, L2_BOUNDS[name])
         self.assertLessEqual(errors["FaceCluster"].l1, errors["VolumeCluster"].l1 + MARGIN)
         self.assertLessEqual(errors["FaceCluster"].l2, errors["VolumeCluster"].l2 + MARGIN)
 
