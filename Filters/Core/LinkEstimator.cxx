@@ -229,6 +229,17 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     }
   }
 
+  // The mean over the receiver's samples of their cosine towards `direction`, clipped at 0: how
+  // the faces they stand for will be shaded by light from there.
+  auto clippedCosine = [&](const Vector3& direction) {
+    double clipped = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+      clipped += std::max(0.0, nx[k].dot(direction));
+    }
+    return clipped / n;
+  };
+
   // The source's mean radiosity along the light's direction, calibrated on the receiver's
   // samples clipped by their own normals (see Estimate's documentation).
   auto meanRadiosityLink = [&](double emissionWeight) {
@@ -236,12 +247,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     const Vector3 direction = lightDirection.norm() > 0.0 ? Vector3(lightDirection.normalized())
       : centroids.norm() > 0.0                             ? Vector3(centroids.normalized())
                                                            : Vector3::UnitZ();
-    double clipped = 0.0;
-    for (int k = 0; k < n; ++k)
-    {
-      clipped += std::max(0.0, nx[k].dot(direction));
-    }
-    clipped /= n;
+    const double clipped = clippedCosine(direction);
     const double kernel = std::min(mean, formFactorLimit / s.Area);
     const double excess = mean - kernel;
     const double gain = std::min(s.Area * kernel / (visibility * std::max(clipped, 0.05)), 1.0 / visibility);
@@ -297,15 +303,11 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     // the area-weighted mean over the receiver's faces is unbiased; max(n . E, 0) then shades
     // each face by its own orientation. A scattered receiver (ScatteredNormalLength) is
     // calibrated on its samples' own clipped cosines instead, as the faces will be shaded.
-    double clippedCosine = 0.0;
-    for (int k = 0; k < n; ++k)
-    {
-      clippedCosine += std::max(0.0, nx[k].dot(direction));
-    }
     // (Where both mean normals face away, facingProduct > 0 though, the mean normal's stays.)
     const double meanCosine = meanNormalR.dot(direction);
-    const double receiverCosine =
-      meanCosine > 0.0 && lengthR < ScatteredNormalLength ? std::max(meanCosine, clippedCosine / n) : meanCosine;
+    const double receiverCosine = meanCosine > 0.0 && lengthR < ScatteredNormalLength
+      ? std::max(meanCosine, clippedCosine(direction))
+      : meanCosine;
     scale2 = kernel / (visibility * receiverCosine * -meanNormalS.dot(direction));
   }
   else if (s.IsCluster())
