@@ -23,9 +23,6 @@ namespace
 using fcr::BoxComponents;
 using fcr::TopologyComponents;
 
-const char* const AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
-  NormalSumName, CentroidName, BoxName, MergeCostName };
-
 /// Finds an array of the given name, type, components and tuples, or says what is wrong.
 template <typename ArrayT>
 ArrayT* Find(vtkFieldData* fd, const char* name, int components, vtkIdType tuples, std::ostringstream& problem)

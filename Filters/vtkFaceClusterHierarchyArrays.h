@@ -27,6 +27,9 @@ constexpr const char* NormalSumName = "FaceClusterHierarchyNormalSum";
 constexpr const char* CentroidName = "FaceClusterHierarchyCentroid";
 constexpr const char* BoxName = "FaceClusterHierarchyBox";
 constexpr const char* MergeCostName = "FaceClusterHierarchyMergeCost";
+/// Every array of the hierarchy.
+inline constexpr const char* AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
+  NormalSumName, CentroidName, BoxName, MergeCostName };
 
 /// Replaces any hierarchy arrays in `fieldData` with those of `tree`.
 void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fieldData);

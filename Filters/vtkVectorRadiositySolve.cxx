@@ -11,6 +11,7 @@
 #include "RadiositySolver.h"
 #include "SingleFaceForest.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
@@ -38,6 +39,7 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkVectorRadiositySolve);
@@ -319,7 +321,42 @@ void BuildElementsOutput(
     output->GetCellData()->AddArray(array);
   }
 }
+
+/// One object the solve's geometry is read from, and its modification time.
+using GeometryPart = std::pair<const void*, vtkMTimeType>;
+
+/// The objects the triangles and the hierarchy are read from: the points, the four cell arrays
+/// and the hierarchy's field arrays (not the data set itself, whose time ParaView moves between
+/// solves of an unchanged input). A replaced object has a later time, even at the same address.
+std::vector<GeometryPart> GeometryParts(vtkPolyData* input)
+{
+  std::vector<GeometryPart> parts;
+  auto add = [&](vtkObject* part) { parts.emplace_back(part, part ? part->GetMTime() : 0); };
+  add(input->GetPoints());
+  add(input->GetVerts());
+  add(input->GetLines());
+  add(input->GetPolys());
+  add(input->GetStrips());
+  for (const char* name : vtkFaceClusterHierarchyArrays::AllNames)
+  {
+    add(input->GetFieldData() ? input->GetFieldData()->GetAbstractArray(name) : nullptr);
+  }
+  return parts;
+}
+
 } // namespace
+
+struct vtkVectorRadiositySolve::PreparedInput
+{
+  std::vector<GeometryPart> Geometry; ///< what it was made from (GeometryParts)
+  bool VolumeClustering = false;
+  fcr::TriangleMesh Mesh;
+  fcr::FaceClusterTree Tree;
+  // Not the Embree scene: a filter can outlive Embree's own state at the exit of pvbatch, and
+  // releasing a scene then aborts (pthread_mutex_lock failed).
+};
+
+vtkVectorRadiositySolve::~vtkVectorRadiositySolve() = default;
 
 vtkVectorRadiositySolve::vtkVectorRadiositySolve()
 {
@@ -345,6 +382,7 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->MaximumElements = static_cast<vtkIdType>(defaults.MaximumElements);
   this->MaximumLinks = static_cast<vtkIdType>(defaults.MaximumLinks);
   this->TimeLimit = defaults.TimeLimitSeconds;
+  this->CacheSetup = true;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
 }
@@ -448,41 +486,68 @@ int vtkVectorRadiositySolve::RequestData(
                   "to the mesh first, and solve its output.");
     return 0;
   }
-  fcr::TriangleMesh mesh;
-  fcr::FaceClusterTree tree;
-  std::string problem;
-  if (!vtkPolyDataTriangles::ToTriangleMesh(input, mesh, problem))
+  if (volumeClustering && this->TransferMode == SCALAR)
   {
-    vtkErrorMacro("The input cannot be solved: " << problem << ".");
-    return 0;
+    vtkWarningMacro("TransferMode applies to Method FaceCluster only; VolumeCluster transfers vectors.");
   }
-  stages.Input = stages.Lap();
-  if (volumeClustering)
+  // What the input's geometry alone decides, kept from the last solve while that geometry is
+  // the same (CacheSetup); anything refused is never kept, so it is refused again.
+  const std::vector<GeometryPart> geometry = GeometryParts(input);
+  const bool reused =
+    this->Prepared && this->Prepared->Geometry == geometry && this->Prepared->VolumeClustering == volumeClustering;
+  if (!reused)
   {
-    tree = fcr::SingleFaceForest(mesh); // HRVC builds its volume clusters over the faces themselves
-    stages.HierarchyDecode = stages.Lap();
-    if (this->TransferMode == SCALAR)
+    this->Prepared.reset(); // freed before the next is made
+    auto prepared = std::make_unique<PreparedInput>();
+    prepared->Geometry = geometry;
+    prepared->VolumeClustering = volumeClustering;
+    std::string problem;
+    if (!vtkPolyDataTriangles::ToTriangleMesh(input, prepared->Mesh, problem))
     {
-      vtkWarningMacro("TransferMode applies to Method FaceCluster only; VolumeCluster transfers vectors.");
-    }
-  }
-  else
-  {
-    bool fits =
-      vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving);
-    stages.HierarchyDecode = stages.Lap();
-    if (fits)
-    {
-      fits = vtkFaceClusterHierarchyArrays::CheckForMesh(input->GetFieldData(), mesh, tree, problem);
-      stages.HierarchyMeshCheck = stages.Lap();
-    }
-    if (!fits)
-    {
-      vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
-                    << "FaceClusterHierarchy to this mesh first, and solve its output.");
+      vtkErrorMacro("The input cannot be solved: " << problem << ".");
       return 0;
     }
+    stages.Input = stages.Lap();
+    if (volumeClustering)
+    {
+      // HRVC builds its volume clusters over the faces themselves.
+      prepared->Tree = fcr::SingleFaceForest(prepared->Mesh);
+      stages.HierarchyDecode = stages.Lap();
+    }
+    else
+    {
+      fcr::FaceClusterTree& tree = prepared->Tree;
+      bool fits =
+        vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving);
+      stages.HierarchyDecode = stages.Lap();
+      if (fits)
+      {
+        fits = vtkFaceClusterHierarchyArrays::CheckForMesh(input->GetFieldData(), prepared->Mesh, tree, problem);
+        stages.HierarchyMeshCheck = stages.Lap();
+      }
+      if (!fits)
+      {
+        vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
+                      << "FaceClusterHierarchy to this mesh first, and solve its output.");
+        return 0;
+      }
+    }
+    this->Prepared = std::move(prepared);
   }
+  // Released at the end of this solve unless CacheSetup keeps it.
+  struct Release
+  {
+    vtkVectorRadiositySolve* Filter;
+    ~Release()
+    {
+      if (!this->Filter->CacheSetup)
+      {
+        this->Filter->Prepared.reset();
+      }
+    }
+  } release{ this };
+  const fcr::TriangleMesh& mesh = this->Prepared->Mesh;
+  const fcr::FaceClusterTree& tree = this->Prepared->Tree;
   fcr::SurfaceMaterials materials;
   if (!this->ReadMaterials(input, materials))
   {
@@ -536,6 +601,7 @@ int vtkVectorRadiositySolve::RequestData(
     stages.ElementOutput = stages.Lap();
     AddStatistics(s, this->Method, output->GetFieldData());
     AddStatistics(stages, output->GetFieldData());
+    AddStatistic<vtkIntArray>(output->GetFieldData(), "SetupReused", reused ? 1 : 0);
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
   }
@@ -631,4 +697,5 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumElements: " << this->MaximumElements << "\n";
   os << indent << "MaximumLinks: " << this->MaximumLinks << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
+  os << indent << "CacheSetup: " << (this->CacheSetup ? "On" : "Off") << "\n";
 }

@@ -58,6 +58,8 @@
 #include "FaceClusterRadiosityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for std::unique_ptr
+
 namespace fcr
 {
 struct RadiositySettings;
@@ -263,6 +265,24 @@ public:
   vtkGetMacro(TimeLimit, double);
   ///@}
 
+  ///@{
+  /**
+   * Keep what a solve prepares from the input's geometry alone (its triangles and the decoded,
+   * checked hierarchy) until that geometry changes, so that a solve of the same input with
+   * other settings (Epsilon, other materials, the array selection) starts sooner: at a million
+   * triangles about 0.3 to 0.4 s of 1.5 to 1.8 s, with 236 MB held between solves. The
+   * geometry counts as changed when the input's points, cell arrays or hierarchy field arrays
+   * are other objects or their modification times moved: call Modified() on points or arrays
+   * edited in place, as VTK asks. Switching Method between FaceCluster and VolumeCluster makes
+   * it again. The Embree ray-casting scene is made afresh for every solve. The result is the
+   * same either way. Default on; off frees that memory after each solve. The statistic
+   * RadiositySolveSetupReused says whether a solve reused it.
+   */
+  vtkSetMacro(CacheSetup, bool);
+  vtkGetMacro(CacheSetup, bool);
+  vtkBooleanMacro(CacheSetup, bool);
+  ///@}
+
   /**
    * Names of the arrays this filter adds.
    */
@@ -288,7 +308,7 @@ public:
 
 protected:
   vtkVectorRadiositySolve();
-  ~vtkVectorRadiositySolve() override = default;
+  ~vtkVectorRadiositySolve() override;
 
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   /// Method PROGRESSIVE on the input already copied to `output`.
@@ -319,8 +339,13 @@ protected:
   vtkIdType MaximumElements;
   vtkIdType MaximumLinks;
   double TimeLimit;
+  bool CacheSetup;
 
 private:
+  /// The geometry a solve prepares from its input (CacheSetup).
+  struct PreparedInput;
+  std::unique_ptr<PreparedInput> Prepared;
+
   vtkVectorRadiositySolve(const vtkVectorRadiositySolve&) = delete;
   void operator=(const vtkVectorRadiositySolve&) = delete;
 };

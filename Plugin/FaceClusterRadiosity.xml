@@ -297,6 +297,16 @@
           another seed shows how much the result depends on the sampling.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CacheSetup" command="SetCacheSetup" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep what a solve prepares from the input's geometry alone (its triangles and the checked hierarchy)
+          while the input's points, cells and hierarchy arrays are unchanged, so that solving it again with
+          another Epsilon or other materials skips that work: at a million triangles about 0.3 to 0.4 s of 1.5 to
+          1.8 s, with about 240 MB held. Off frees that memory after each solve. The result is the same either way;
+          RadiositySolveSetupReused says whether a solve reused it.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
@@ -351,6 +361,7 @@
         <Property name="ConvergenceTolerance"/>
         <Property name="NumberOfThreads"/>
         <Property name="Seed"/>
+        <Property name="CacheSetup"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Radiosity"/>

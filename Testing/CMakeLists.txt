@@ -234,4 +234,12 @@ add_test(NAME Benchmark.CostAgainstPolygonsSmoke
     --growth 1000,4000 --require-all
     --out "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke")
 set_tests_properties(Benchmark.CostAgainstPolygonsSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
-  FAIL_REGULAR_EXPRESSION "error: ;Traceback")
+  FAIL_REGULAR_EXPRESSION "error: ;Traceback" FIXTURES_SETUP fcr_cost_meshes)
+
+# What CacheSetup saves on a second solve (run by hand, see Documentation/cost-against-polygons.md),
+# and its smoke run on the smallest mesh the run above made.
+add_test(NAME Benchmark.SolveAgainSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/solve_again.py" --rounds 1 --first 1e-2 --second 3e-2
+    "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke/museum_4000_to_1000_hierarchy.vtp")
+set_tests_properties(Benchmark.SolveAgainSmoke PROPERTIES TIMEOUT 120 ENVIRONMENT "${fcr_python_env}"
+  FAIL_REGULAR_EXPRESSION "Traceback" FIXTURES_REQUIRED fcr_cost_meshes)

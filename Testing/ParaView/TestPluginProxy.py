@@ -73,7 +73,7 @@ check_panel("FaceClusterHierarchy", vtkFaceClusterHierarchy(),
 import meshes  # noqa: E402
 
 ADVANCED = ("MinimumAreaFraction", "MaximumIterations", "ConvergenceTolerance", "OccludedEpsilonFactor",
-            "NumberOfThreads", "Seed", "MaximumShots", "ReceiverSamples", "VisibilityRays")
+            "NumberOfThreads", "Seed", "CacheSetup", "MaximumShots", "ReceiverSamples", "VisibilityRays")
 solver_prototype = check_panel(
     "VectorRadiositySolve", vtkVectorRadiositySolve(),
     ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode", "Method",
@@ -112,6 +112,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check(kind is not None and elements.GetNumberOfCells() > 0, "the second port has the transport elements")
     names = [solver_prototype.GetOutputPortName(i) for i in range(solver_prototype.GetNumberOfOutputPorts())]
     check(names == ["Radiosity", "Transport Elements"], f"the output ports are named, got {names}")
+    # Another Epsilon, as a user changes it in the panel: the input's geometry is prepared once.
+    solve.Epsilon = 3e-4
+    solve.UpdatePipeline()
+    reused = servermanager.Fetch(solve).GetFieldData().GetArray("RadiositySolveSetupReused")
+    check(reused is not None and reused.GetValue(0) == 1, "a solve with another Epsilon reuses the setup")
+    solve.Epsilon = 1e-4
     solve.TransferMode = "Scalar"
     solve.UpdatePipeline()
     check(servermanager.Fetch(solve).GetCellData().GetArray("Radiosity") is not None, "the scalar mode runs")

@@ -25,7 +25,7 @@ STATISTICS = [
     "SelfLinks", "RaysCast", "FacePushes", "ClosedLeaves", "SmallestFormFactorSum", "LargestFormFactorSum", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
-    "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds",
+    "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds", "SetupReused",
 ]
 
 # Inside a closed enclosure of uniform reflectance rho and emission e, B = e / (1 - rho).
@@ -123,6 +123,58 @@ class SolverPipeline(unittest.TestCase):
         self.assertTrue(all(statistic(self.out, name) >= 0.0 for name in stages))
         self.assertLessEqual(statistic(self.out, "RaySceneSeconds"), statistic(self.out, "SetupSeconds"))
         self.assertLessEqual(sum(statistic(self.out, name) for name in stages), statistic(self.out, "FilterSeconds"))
+
+    def test_setup_is_reused_while_the_input_is_unchanged(self):
+        mesh = self.sphere_copy()
+        solver, messages = solve(mesh, Epsilon=3e-4)
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 0)
+        fresh_coarse = cell_array(solver, "Radiosity").copy()
+        # Another Epsilon on the same input: the triangles and the checked hierarchy are kept, and
+        # the answer is bit for bit that of a fresh filter.
+        solver.SetEpsilon(1e-4)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 1)
+        self.assertEqual(statistic(solver.GetOutput(), "HierarchyDecodeSeconds"), 0.0)
+        self.assertSameRadiosity(solver)
+        solver.SetEpsilon(3e-4)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 1)
+        self.assertTrue((cell_array(solver, "Radiosity") == fresh_coarse).all())
+        # Another method needs another tree.
+        solver.SetMethod(vtkVectorRadiositySolve.VOLUME_CLUSTER)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 0)
+        solver.SetMethod(vtkVectorRadiositySolve.FACE_CLUSTER)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 0)
+        self.assertEqual(messages.errors, [])
+        # Off: nothing is kept between solves.
+        solver.CacheSetupOff()
+        solver.SetEpsilon(1e-4)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 1)  # kept from the solve before
+        solver.SetEpsilon(3e-4)
+        solver.Update()
+        self.assertEqual(statistic(solver.GetOutput(), "SetupReused"), 0)
+        self.assertTrue((cell_array(solver, "Radiosity") == fresh_coarse).all())
+
+    def test_an_input_edited_in_place_is_prepared_again(self):
+        # A deep copy, so that the sphere shared by the other tests is not touched.
+        mesh = vtkPolyData()
+        mesh.DeepCopy(self.sphere)
+        solver, messages = solve(mesh)
+        self.assertEqual(messages.errors, [])
+        # Move one point, as VTK asks (Modified): the kept hierarchy belonged to the old points,
+        # so the solve is refused, as a fresh filter would refuse it, instead of reusing it.
+        x, y, z = mesh.GetPoints().GetPoint(0)
+        mesh.GetPoints().SetPoint(0, 1.01 * x, 1.01 * y, 1.01 * z)
+        mesh.GetPoints().Modified()
+        messages.errors.clear()
+        with meshes.quiet_pipeline():
+            solver.Update()
+        self.assertEqual(len(messages.errors), 1, messages.errors)
+        self.assertIn("does not fit its mesh", messages.errors[0])
+        self.assertIsNone(solver.GetOutput().GetCellData().GetArray("Radiosity"))
 
     def test_form_factor_closure_can_be_switched_off(self):
         # The inward sphere is closed: the closure corrects its leaves; switched off it corrects none.
