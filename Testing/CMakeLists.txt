@@ -129,6 +129,14 @@ target_link_libraries(BenchmarkSolver PRIVATE fcrCore VTK::IOXML VTK::FiltersCor
 add_test(NAME Benchmark.SolverSmoke COMMAND BenchmarkSolver --faces 20000 --runs 1)
 set_tests_properties(Benchmark.SolverSmoke PROPERTIES TIMEOUT 300)
 
+# Where an emitting object's light goes missing, link kind by link kind (Documentation/solver.md);
+# its smoke run on the sphere at a coarse Epsilon.
+add_executable(MeasureLinkBias Benchmarks/MeasureLinkBias.cxx)
+target_include_directories(MeasureLinkBias PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Core")
+target_link_libraries(MeasureLinkBias PRIVATE fcrCore)
+add_test(NAME Benchmark.LinkBiasSmoke COMMAND MeasureLinkBias --object sphere --epsilon 1e-3 --pairs 64)
+set_tests_properties(Benchmark.LinkBiasSmoke PROPERTIES TIMEOUT 120)
+
 # Install: `cmake --install` staged into a scratch root outside the source and build trees (see
 # Install/StageInstall.py), then python3, pvpython and `python3 -m fcr` use it through their
 # default look-ups, run from that root's empty folder `work`; the last test uninstalls it.
