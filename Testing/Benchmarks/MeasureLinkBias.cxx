@@ -8,6 +8,9 @@
 // light lands (87.5% on the walls and 12.5% on itself for the torus, as Monte Carlo rays say).
 //
 //   MeasureLinkBias [--object torus|sphere] [--epsilon 1e-4] [--pairs 256]
+//
+// Exits with 1 when the independent sums miss 100% of the emitted light by more than 2% (the room
+// is closed), which is what its smoke run in ctest checks.
 
 #include "MeshFixtures.h"
 #include "SolverFixtures.h"
@@ -81,19 +84,8 @@ int main(int argc, char** argv)
   }
 
   // The scene of EnergyBalanceOfAnEmittingObjectInABlackRoom.
-  TriangleMesh room = Cube(16);
-  Flip(room);
-  for (Vector3& p : room.Points)
-  {
-    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
-  }
-  const Index walls = room.FaceCount();
-  Append(room, object == "torus" ? BumpyTorus(70) : IcoSphere(4, 0.8), Vector3(0.0, 0.0, 1.2));
-  SolvedScene scene(std::move(room), Vector3::Zero());
-  for (Index f = walls; f < scene.Mesh.FaceCount(); ++f)
-  {
-    scene.Materials.Emission[f] = Vector3::Ones();
-  }
+  Index walls = 0;
+  SolvedScene scene = EmittingObjectInABlackRoom(object == "torus" ? BumpyTorus(70) : IcoSphere(4, 0.8), walls);
   const RadiositySettings settings = WithEpsilon(epsilon);
   const RadiositySolver& solver = scene.Solve(settings);
   const RadiosityStatistics& statistics = solver.Statistics();
@@ -233,5 +225,13 @@ int main(int argc, char** argv)
   }
   std::printf("| all | | %.2f%% | %.2f%% | %.3f | | |\n", 100.0 * carriedTotal / objectArea,
     100.0 * independentTotal / objectArea, carriedTotal / independentTotal);
+  // The room is closed: the independent pairs must find (nearly) all the object's light, or
+  // the measurement itself is wrong (99.6% for the torus, 99.8% for the sphere, measured).
+  if (std::abs(independentTotal / objectArea - 1.0) > 0.02)
+  {
+    std::fprintf(stderr, "the independent estimate finds %.2f%% of the emitted light, not 100%% within 2%%\n",
+      100.0 * independentTotal / objectArea);
+    return 1;
+  }
   return 0;
 }

@@ -123,6 +123,27 @@ inline SolvedScene Room(int n)
   return scene;
 }
 
+/// `object` emitting 1 evenly, 1.2 above the floor of a closed black room (6 x 6 x 3, 16 x 16
+/// squares per side; rho 0 everywhere): all its light must land on the walls or on itself. The
+/// room's faces come first; `walls` is their count.
+inline SolvedScene EmittingObjectInABlackRoom(const TriangleMesh& object, Index& walls)
+{
+  TriangleMesh room = Cube(16);
+  Flip(room);
+  for (Vector3& p : room.Points)
+  {
+    p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
+  }
+  walls = room.FaceCount();
+  Append(room, object, Vector3(0.0, 0.0, 1.2));
+  SolvedScene scene(std::move(room), Vector3::Zero());
+  for (Index f = walls; f < scene.Mesh.FaceCount(); ++f)
+  {
+    scene.Materials.Emission[f] = Vector3::Ones();
+  }
+  return scene;
+}
+
 /// The inside of a unit sphere (rho 0.5) whose cap z > 0.8 emits 10: every face's exact
 /// radiosity is its emission plus `reflected` = rho mean(E) / (1 - rho) (the sphere property).
 inline SolvedScene SphereWithEmittingCap(int subdivisions, double& reflected)

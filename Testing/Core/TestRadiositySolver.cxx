@@ -262,20 +262,9 @@ TEST(RadiositySolver, EnergyBalanceOfAnEmittingObjectInABlackRoom)
   // source's mean radiosity), the bumpy torus -5.0% (-12.6% before: it sent itself 2.3% of its
   // emission instead of 12.6%, as self links whose samples all missed the fold were closed).
   // The 0.5% is not met here; the guards would catch either old behaviour.
-  auto residual = [](TriangleMesh object, const char* what) {
-    TriangleMesh room = Cube(16);
-    Flip(room);
-    for (Vector3& p : room.Points)
-    {
-      p = Vector3(6.0 * p.x() - 3.0, 6.0 * p.y() - 3.0, 3.0 * p.z());
-    }
-    const Index walls = room.FaceCount();
-    Append(room, object, Vector3(0.0, 0.0, 1.2));
-    SolvedScene scene(std::move(room), Vector3::Zero());
-    for (Index f = walls; f < scene.Mesh.FaceCount(); ++f)
-    {
-      scene.Materials.Emission[f] = Vector3::Ones();
-    }
+  auto residual = [](const TriangleMesh& object, const char* what) {
+    Index walls = 0;
+    SolvedScene scene = EmittingObjectInABlackRoom(object, walls);
     const RadiosityStatistics& s = scene.Solve().Statistics();
     Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
     return s.EnergyResidual;
