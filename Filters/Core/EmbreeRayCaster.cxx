@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -96,6 +97,56 @@ bool EmbreeRayCaster::Occluded(const Vector3& from, const Vector3& to, double ma
   ray.flags = 0;
   rtcOccluded1(this->Impl->Handle, &context, &ray);
   return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
+}
+
+void EmbreeRayCaster::OccludedSegments(
+  int count, const Vector3* from, const Vector3* to, bool* occluded, double margin) const
+{
+  constexpr int Width = 16;
+  if (count < 4)
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      occluded[i] = this->Occluded(from[i], to[i], margin);
+    }
+    return;
+  }
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) RTCRay16 rays;
+  alignas(64) int valid[Width];
+  for (int first = 0; first < count; first += Width)
+  {
+    const int n = std::min(Width, count - first);
+    for (int j = 0; j < Width; ++j)
+    {
+      valid[j] = j < n ? -1 : 0;
+      if (j >= n)
+      {
+        continue;
+      }
+      const Vector3& a = from[first + j];
+      const Vector3& b = to[first + j];
+      // As Occluded: the direction is the whole segment, so t runs from 0 to 1 along it.
+      rays.org_x[j] = static_cast<float>(a.x());
+      rays.org_y[j] = static_cast<float>(a.y());
+      rays.org_z[j] = static_cast<float>(a.z());
+      rays.dir_x[j] = static_cast<float>(b.x() - a.x());
+      rays.dir_y[j] = static_cast<float>(b.y() - a.y());
+      rays.dir_z[j] = static_cast<float>(b.z() - a.z());
+      rays.tnear[j] = static_cast<float>(margin);
+      rays.tfar[j] = static_cast<float>(1.0 - margin);
+      rays.time[j] = 0.0f;
+      rays.mask[j] = std::numeric_limits<unsigned>::max();
+      rays.id[j] = static_cast<unsigned>(j);
+      rays.flags[j] = 0;
+    }
+    rtcOccluded16(valid, this->Impl->Handle, &context, &rays);
+    for (int j = 0; j < n; ++j)
+    {
+      occluded[first + j] = rays.tfar[j] < 0.0f; // Embree sets tfar to -inf on a hit
+    }
+  }
 }
 
 RayHit EmbreeRayCaster::ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore, double far) const

@@ -1,7 +1,8 @@
 #pragma once
 /// @file EmbreeRayCaster.h
 /// @brief RayCaster over Embree 3: one static triangle scene (single precision, as Embree
-/// stores it), occlusion rays with rtcOccluded1, closest hits with rtcIntersect1.
+/// stores it), occlusion rays with rtcOccluded1 or, for the sample pairs of a link, in packets of 16 with
+/// rtcOccluded16; closest hits with rtcIntersect1.
 
 #include "RayCaster.h"
 
@@ -20,6 +21,9 @@ public:
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;
 
   bool Occluded(const Vector3& from, const Vector3& to, double margin = 1e-4) const override;
+
+  void OccludedSegments(
+    int count, const Vector3* from, const Vector3* to, bool* occluded, double margin = 1e-4) const override;
 
   RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore = -1,
     double far = std::numeric_limits<double>::infinity()) const override;

@@ -130,6 +130,12 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   Vector3 directionSum = Vector3::Zero();
   Vector3 lightDirection = Vector3::Zero(); // kernel-weighted: where the light comes from
   double emissionSeen = 0.0;                 // kernel-weighted emission of the visible source samples
+  // First the kernel of every pair as if nothing blocked it, then the rays of the facing pairs,
+  // all together (RayCaster::OccludedSegments), then the sums in the pairs' order.
+  std::array<double, MaximumSamples> unoccluded;
+  std::array<Vector3, MaximumSamples> from, to;
+  std::array<bool, MaximumSamples> blocked;
+  int cast = 0;
   for (int k = 0; k < n; ++k)
   {
     const Vector3& p = x[k];
@@ -157,19 +163,31 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
       kernel = cosR > 0.0 && cosS > 0.0 ? cosR * cosS / (Pi * r2) : 0.0;
     }
+    unoccluded[k] = kernel;
+    if (kernel > 0.0)
+    {
+      from[cast] = p;
+      to[cast] = q;
+      ++cast;
+    }
+  }
+  this->Rays.OccludedSegments(cast, from.data(), to.data(), blocked.data());
+  for (int k = 0, ray = 0; k < n; ++k)
+  {
+    double kernel = unoccluded[k];
     if (kernel > 0.0)
     {
       ++facing;
       ++estimate.Rays;
       unoccludedSum += kernel;
-      if (this->Rays.Occluded(p, q))
+      if (blocked[ray++])
       {
         kernel = 0.0;
       }
       else
       {
         ++visible;
-        lightDirection += kernel * d.normalized();
+        lightDirection += kernel * (y[order[k]] - x[k]).normalized();
         if (!evenEmission)
         {
           emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
@@ -375,7 +393,11 @@ SelfLinkEstimate LinkEstimator::SelfLink(Index element) const
   this->Elements.Sample(element, n, Hash(this->Seed, element, element, 3), x.data(), nx.data());
   this->Elements.Sample(element, n, Hash(this->Seed, element, element, 4), y.data(), ny.data());
   Pairing(n, Hash(this->Seed, element, element, 5), order);
-  double sum = 0.0;
+  // The facing pairs' kernels, then their rays together (RayCaster::OccludedSegments).
+  std::array<double, MaximumSamples> kernels;
+  std::array<Vector3, MaximumSamples> from, to;
+  std::array<bool, MaximumSamples> blocked;
+  int cast = 0;
   for (int k = 0; k < n; ++k)
   {
     const Vector3 d = y[order[k]] - x[k];
@@ -388,11 +410,20 @@ SelfLinkEstimate LinkEstimator::SelfLink(Index element) const
     const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
     if (cosR > 0.0 && cosS > 0.0)
     {
-      ++estimate.Rays;
-      if (!this->Rays.Occluded(x[k], y[order[k]]))
-      {
-        sum += cosR * cosS / (Pi * r2);
-      }
+      kernels[cast] = cosR * cosS / (Pi * r2);
+      from[cast] = x[k];
+      to[cast] = y[order[k]];
+      ++cast;
+    }
+  }
+  this->Rays.OccludedSegments(cast, from.data(), to.data(), blocked.data());
+  estimate.Rays = cast;
+  double sum = 0.0;
+  for (int i = 0; i < cast; ++i)
+  {
+    if (!blocked[i])
+    {
+      sum += kernels[i];
     }
   }
   // The light a cluster sends to itself never exceeds what does not leave through its

@@ -30,6 +30,18 @@ public:
   /// occlude themselves). Safe to call from several threads at once.
   virtual bool Occluded(const Vector3& from, const Vector3& to, double margin = 1e-4) const = 0;
 
+  /// Occluded for `count` segments at once, from[i] to to[i], into occluded[i]. The sample
+  /// pairs of one link run between the same two elements, so a caster can trace them together
+  /// (EmbreeRayCaster: packets of 16); the answers are those of Occluded one by one.
+  virtual void OccludedSegments(
+    int count, const Vector3* from, const Vector3* to, bool* occluded, double margin = 1e-4) const
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      occluded[i] = this->Occluded(from[i], to[i], margin);
+    }
+  }
+
   /// The nearest face (an index of the mesh the caster was built from) that the ray
   /// origin + t direction meets for t in (0, far), from either side, leaving out the face
   /// `ignore` (the one the ray starts on; -1 for none). Safe to call from several threads.

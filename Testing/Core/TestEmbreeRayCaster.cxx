@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <thread>
+#include <vector>
 
 using namespace fcr;
 
@@ -121,4 +123,35 @@ TEST(EmbreeRayCaster, ClosestHitNamesMeshFacesWhenZeroAreaFacesAreLeftOut)
   {
     EXPECT_NEAR(mesh.Points[v].z(), 1.0, 1e-12) << "the face met is one of the upper square's";
   }
+}
+
+TEST(EmbreeRayCaster, SegmentsTracedTogetherAnswerAsOneByOne)
+{
+  // Packets of 16 (and the remainders and short batches traced one by one) must give exactly
+  // Occluded's answers: the link estimator's results may not depend on how rays are batched.
+  const EmbreeRayCaster caster(Scene(true));
+  std::vector<Vector3> from, to;
+  for (int i = 0; i < 37; ++i)
+  {
+    for (int j = 0; j < 37; ++j)
+    {
+      from.emplace_back(i / 36.0, j / 36.0, 0.0);
+      to.emplace_back((36 - j) / 36.0, (i * 7 % 37) / 36.0, 1.0);
+    }
+  }
+  const int total = static_cast<int>(from.size());
+  int blocked = 0;
+  for (const int count : { 1, 3, 4, 15, 16, 17, 50, total })
+  {
+    const std::unique_ptr<bool[]> together(new bool[count]);
+    caster.OccludedSegments(count, from.data(), to.data(), together.get());
+    for (int k = 0; k < count; ++k)
+    {
+      ASSERT_EQ(together[k], caster.Occluded(from[k], to[k])) << "segment " << k << " of " << count;
+      blocked += count == total && together[k];
+    }
+  }
+  // Some pass through the blocker and most do not, so both answers are exercised.
+  EXPECT_GT(blocked, 20);
+  EXPECT_LT(blocked, total - 200);
 }
