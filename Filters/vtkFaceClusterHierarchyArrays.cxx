@@ -8,13 +8,15 @@
 #include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
 #include "vtkTypeUInt64Array.h"
 
 #include <cstring>
 #include <limits>
+#include <memory>
+#include <sstream>
 #include <type_traits>
 #include <vector>
-#include <sstream>
 
 namespace vtkFaceClusterHierarchyArrays
 {
@@ -238,7 +240,26 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
     }
     *real.Values = { array->GetPointer(0), static_cast<std::size_t>(array->GetNumberOfValues()) };
   }
-  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree, keep);
+  // A tree for solving views the arrays (and the integer copies made above), which it keeps
+  // alive: the input's own arrays are not copied.
+  std::shared_ptr<const void> keepAlive;
+  if (keep == fcr::DecodedGeometry::ForSolving)
+  {
+    struct Kept
+    {
+      IntegerValues Topology, FaceOrder; // their copies, where the ids were not 64-bit
+      std::vector<vtkSmartPointer<vtkAbstractArray>> Arrays;
+    };
+    auto kept = std::make_shared<Kept>();
+    kept->Topology = std::move(topology);
+    kept->FaceOrder = std::move(order);
+    for (const char* name : { TopologyName, FaceOrderName, AreaName, NormalSumName, CentroidName })
+    {
+      kept->Arrays.emplace_back(fd->GetAbstractArray(name));
+    }
+    keepAlive = std::move(kept);
+  }
+  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree, keep, std::move(keepAlive));
   if (!invalid.empty())
   {
     problem << invalid;

@@ -5,8 +5,8 @@
 /// merges, numbered in the order the greedy contraction made them, so the first m merges give
 /// the cut with k - m clusters.
 
+#include "FaceClusterTreeArray.h"
 #include "OrientedBox.h"
-#include "LargeArray.h"
 #include "TriangleMesh.h"
 
 #include <string>
@@ -24,25 +24,26 @@ public:
   Index FaceCount = 0;
   std::uint64_t MeshChecksum = 0;
 
-  // Topology, one entry per node. -1 where there is none.
-  LargeVector<Index> Parent;
-  LargeVector<Index> FirstChild;
-  LargeVector<Index> SecondChild;
+  // Topology, one entry per node. -1 where there is none. Every array may be a view of the
+  // hierarchy's field arrays (a tree decoded for solving; FaceClusterTreeArray.h).
+  FaceClusterTreeArray<Index> Parent;
+  FaceClusterTreeArray<Index> FirstChild;
+  FaceClusterTreeArray<Index> SecondChild;
   /// The node's faces are FaceOrder[FaceBegin[n] .. FaceEnd[n]).
-  LargeVector<Index> FaceBegin;
-  LargeVector<Index> FaceEnd;
+  FaceClusterTreeArray<Index> FaceBegin;
+  FaceClusterTreeArray<Index> FaceEnd;
 
   // Geometry, one entry per node, in the mesh's own coordinates.
-  LargeVector<double> Area;
-  LargeVector<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
-  LargeVector<Vector3> Centroid;  ///< area-weighted
+  FaceClusterTreeArray<double> Area;
+  FaceClusterTreeArray<Vector3> NormalSum; ///< S = sum A_k n_k over the node's faces (paper eq. 1)
+  FaceClusterTreeArray<Vector3> Centroid;  ///< area-weighted
   /// Contains the node's faces; Axes.col(2) is the fitted normal. Empty in a tree decoded for
   /// solving (DecodedGeometry::ForSolving), as is MergeCost: the solver reads neither.
-  LargeVector<OrientedBox> Box;
-  LargeVector<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
+  FaceClusterTreeArray<OrientedBox> Box;
+  FaceClusterTreeArray<double> MergeCost;  ///< cost of the merge that made the node (0 for leaves)
 
   /// Faces permuted so that every node owns one contiguous range.
-  LargeVector<Index> FaceOrder;
+  FaceClusterTreeArray<Index> FaceOrder;
   /// Nodes without parent, ascending.
   std::vector<Index> Roots;
 

@@ -180,7 +180,8 @@ const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays)
   return arrays.Box.Size > 0 ? reinterpret_cast<const OrientedBox*>(arrays.Box.Data) : nullptr;
 }
 
-std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep)
+std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep,
+  std::shared_ptr<const void> keepAlive)
 {
   tree = FaceClusterTree();
   std::ostringstream problem;
@@ -222,45 +223,66 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
     }
   }
 
-  // Each array copied as it lies in one pass (no zeroing first): at a million faces these are
-  // hundreds of MB of fresh pages, whose first touch is most of the decoding's time.
   tree.FaceCount = static_cast<Index>(k);
   tree.MeshChecksum = arrays.MeshChecksum;
-  LargeVector<Index>* topology[TopologyComponents] = { &tree.Parent, &tree.FirstChild, &tree.SecondChild,
+  FaceClusterTreeArray<Index>* topology[TopologyComponents] = { &tree.Parent, &tree.FirstChild, &tree.SecondChild,
     &tree.FaceBegin, &tree.FaceEnd };
-  for (LargeVector<Index>* column : topology)
-  {
-    column->resize(n);
-  }
   const std::int64_t* t = arrays.Topology.Data;
-  ParallelFor(static_cast<std::int64_t>(n), [&](std::int64_t begin, std::int64_t end) {
-    for (std::int64_t i = begin; i < end; ++i)
-    {
-      for (int c = 0; c < TopologyComponents; ++c)
-      {
-        (*topology[c])[i] = t[TopologyComponents * i + c];
-      }
-    }
-  });
-  for (std::size_t i = 0; i < n; ++i)
-  {
-    if (tree.Parent[i] == -1)
-    {
-      tree.Roots.push_back(static_cast<Index>(i));
-    }
-  }
   static_assert(sizeof(Vector3) == 3 * sizeof(double), "Vector3 is 3 packed doubles");
   const auto* normalSums = reinterpret_cast<const Vector3*>(arrays.NormalSum.Data);
   const auto* centroids = reinterpret_cast<const Vector3*>(arrays.Centroid.Data);
-  tree.Area.assign(arrays.Area.Data, arrays.Area.Data + n);
-  tree.NormalSum.assign(normalSums, normalSums + n);
-  tree.Centroid.assign(centroids, centroids + n);
-  tree.FaceOrder.assign(arrays.FaceOrder.Data, arrays.FaceOrder.Data + k);
   const OrientedBox* boxes = BoxesOf(arrays);
-  if (keep == DecodedGeometry::All)
+  if (keepAlive && keep == DecodedGeometry::ForSolving)
   {
-    tree.Box.assign(boxes, boxes + n);
-    tree.MergeCost.assign(arrays.MergeCost.Data, arrays.MergeCost.Data + n);
+    // Views of the arrays (the topology a column of its table each): nothing copied.
+    for (int c = 0; c < TopologyComponents; ++c)
+    {
+      *topology[c] = FaceClusterTreeArray<Index>::View(t + c, n, TopologyComponents, keepAlive);
+    }
+    tree.Area = FaceClusterTreeArray<double>::View(arrays.Area.Data, n, 1, keepAlive);
+    tree.NormalSum = FaceClusterTreeArray<Vector3>::View(normalSums, n, 1, keepAlive);
+    tree.Centroid = FaceClusterTreeArray<Vector3>::View(centroids, n, 1, keepAlive);
+    tree.FaceOrder = FaceClusterTreeArray<Index>::View(arrays.FaceOrder.Data, k, 1, keepAlive);
+  }
+  else
+  {
+    // Each array copied as it lies in one pass: at a million faces these are hundreds of MB
+    // of fresh pages, whose first touch is most of the decoding's time.
+    for (FaceClusterTreeArray<Index>* column : topology)
+    {
+      column->resize(n);
+    }
+    Index* columns[TopologyComponents];
+    for (int c = 0; c < TopologyComponents; ++c)
+    {
+      columns[c] = topology[c]->data();
+    }
+    ParallelFor(static_cast<std::int64_t>(n), [&](std::int64_t begin, std::int64_t end) {
+      for (std::int64_t i = begin; i < end; ++i)
+      {
+        for (int c = 0; c < TopologyComponents; ++c)
+        {
+          columns[c][i] = t[TopologyComponents * i + c];
+        }
+      }
+    });
+    tree.Area.assign(arrays.Area.Data, arrays.Area.Data + n);
+    tree.NormalSum.assign(normalSums, normalSums + n);
+    tree.Centroid.assign(centroids, centroids + n);
+    tree.FaceOrder.assign(arrays.FaceOrder.Data, arrays.FaceOrder.Data + k);
+    if (keep == DecodedGeometry::All)
+    {
+      tree.Box.assign(boxes, boxes + n);
+      tree.MergeCost.assign(arrays.MergeCost.Data, arrays.MergeCost.Data + n);
+    }
+  }
+  const FaceClusterTreeArray<Index>& parents = tree.Parent; // read, so a view stays one
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (parents[i] == -1)
+    {
+      tree.Roots.push_back(static_cast<Index>(i));
+    }
   }
   std::string inconsistent = tree.Validate();
   if (inconsistent.empty())

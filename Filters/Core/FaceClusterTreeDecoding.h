@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace fcr
@@ -54,8 +55,11 @@ enum class DecodedGeometry
 /// negative area, a node's area, normal sum or centroid not its children's, axes that are not
 /// orthonormal, a box that does not contain its children's) and leaves `tree` empty.
 /// The checks run on all hardware threads; what they find does not depend on how many.
-std::string DecodeFaceClusterTree(
-  const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep = DecodedGeometry::All);
+/// With `keepAlive` (an owner of the memory `arrays` point to), a tree decoded ForSolving views
+/// the arrays instead of copying them (FaceClusterTreeArray.h), and holds keepAlive as long as
+/// it does; the arrays must not change meanwhile.
+std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree,
+  DecodedGeometry keep = DecodedGeometry::All, std::shared_ptr<const void> keepAlive = nullptr);
 
 /// Checks a decoded tree against the mesh it claims to belong to: face count, checksum, and
 /// every leaf's area, centroid and box against its triangle. Empty when it fits. `boxes`: the

@@ -52,10 +52,11 @@ def main():
     for name, values in times.items():
         print(f"{name:22s} median {statistics.median(values):.3f} s of " + " ".join(f"{v:.3f}" for v in values))
     points, cells = mesh.GetNumberOfPoints(), mesh.GetNumberOfCells()
-    nodes = mesh.GetFieldData().GetArray("FaceClusterHierarchyArea").GetNumberOfTuples()
-    held = 24 * points + 32 * cells + 96 * nodes
-    print(f"held by CacheSetup: {points:,} points x 24 B + {cells:,} triangles x 32 B + {nodes:,} nodes x 96 B "
-          f"= {held / 1e6:.0f} MB")
+    held = 24 * points + 32 * cells
+    # The decoded hierarchy views the input's field arrays (FaceClusterTreeArray.h): it adds
+    # nothing, though it keeps those arrays alive as long as it is held.
+    print(f"held by CacheSetup: {points:,} points x 24 B + {cells:,} triangles x 32 B = {held / 1e6:.0f} MB "
+          f"(the hierarchy views the input's arrays)")
     if not all(reused):
         raise SystemExit("RadiositySolveSetupReused did not say what CacheSetup asked for")
 

@@ -11,6 +11,9 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <memory>
+#include <stdexcept>
+#include <utility>
 
 using namespace fcr;
 
@@ -73,6 +76,9 @@ std::string Decoded(Flat& flat)
   FaceClusterTree solving;
   EXPECT_EQ(DecodeFaceClusterTree(flat.View(), solving, DecodedGeometry::ForSolving), problem)
     << "decoding for solving checks the same arrays in the same way";
+  FaceClusterTree viewing;
+  EXPECT_EQ(DecodeFaceClusterTree(flat.View(), viewing, DecodedGeometry::ForSolving, std::make_shared<int>(0)), problem)
+    << "so does decoding views of them";
   return problem;
 }
 
@@ -206,6 +212,51 @@ TEST_F(FaceClusterTreeDecoding, ForSolvingKeepsWhatTheSolverReads)
   Flat flat(edited);
   ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving), "");
   EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, this->Mesh, BoxesOf(flat.View())), "1 of 108 leaves do not match"));
+}
+
+TEST_F(FaceClusterTreeDecoding, ForSolvingWithAnOwnerViewsTheArrays)
+{
+  // With an owner of the arrays' memory, nothing is copied: the tree's arrays point into the
+  // field arrays (the topology a strided column of its table) and keep the owner alive.
+  const auto owner = std::make_shared<int>(0);
+  FaceClusterTree decoded;
+  ASSERT_EQ(DecodeFaceClusterTree(this->Arrays.View(), decoded, DecodedGeometry::ForSolving, owner), "");
+  const FaceClusterTree& viewed = decoded; // read only: non-const access would copy a view
+  EXPECT_GT(owner.use_count(), 1);
+  for (const auto* column : { &viewed.Parent, &viewed.FirstChild, &viewed.SecondChild, &viewed.FaceBegin,
+         &viewed.FaceEnd, &viewed.FaceOrder })
+  {
+    EXPECT_TRUE(column->IsView());
+  }
+  EXPECT_TRUE(viewed.Area.IsView() && viewed.NormalSum.IsView() && viewed.Centroid.IsView());
+  EXPECT_EQ(&viewed.Area[0], this->Arrays.Area.data());
+  EXPECT_EQ(&viewed.FirstChild[7], &this->Arrays.Topology[5 * 7 + 1]);
+  EXPECT_EQ(viewed.Parent, this->Tree.Parent);
+  EXPECT_EQ(viewed.SecondChild, this->Tree.SecondChild);
+  EXPECT_EQ(viewed.FaceEnd, this->Tree.FaceEnd);
+  EXPECT_EQ(viewed.FaceOrder, this->Tree.FaceOrder);
+  EXPECT_EQ(viewed.Roots, this->Tree.Roots);
+  EXPECT_EQ(viewed.Centroid, this->Tree.Centroid);
+  EXPECT_EQ(viewed.Validate(), "");
+  EXPECT_EQ(CheckFaceClusterTreeMesh(viewed, this->Mesh, BoxesOf(this->Arrays.View())), "");
+  EXPECT_THROW(viewed.Parent.data(), std::logic_error) << "a strided view has no contiguous data";
+
+  // A copy of the tree views the same memory; writing to a view copies it first, so the field
+  // arrays stay as they were.
+  FaceClusterTree copy = viewed;
+  EXPECT_EQ(&std::as_const(copy).Area[0], this->Arrays.Area.data());
+  const Index parent = this->Arrays.Topology[5 * 3];
+  copy.Parent[3] = -7;
+  EXPECT_FALSE(copy.Parent.IsView());
+  EXPECT_EQ(copy.Parent[3], -7);
+  EXPECT_EQ(copy.Parent[4], this->Tree.Parent[4]);
+  EXPECT_EQ(this->Arrays.Topology[5 * 3], parent);
+  EXPECT_EQ(viewed.Parent[3], parent);
+
+  // Dropping the trees lets the owner go.
+  decoded = FaceClusterTree();
+  copy = FaceClusterTree();
+  EXPECT_EQ(owner.use_count(), 1);
 }
 
 // Above 16k nodes the checks run on several threads: the counts are still of all the nodes.

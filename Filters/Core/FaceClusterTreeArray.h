@@ -1,0 +1,201 @@
+#pragma once
+/// @file FaceClusterTreeArray.h
+/// @brief One per-node (or per-face) array of the face cluster tree: values of its own, or a
+/// view of values that another object keeps alive (the hierarchy's field arrays, where the
+/// topology is one interleaved table, so a view may be strided).
+///
+/// The solver reads a few thousand of a million-face tree's two million nodes. Copying its
+/// arrays out of the input's field data took 0.3 s of fresh pages and 200 MB at a million faces
+/// (measured 2026-12-20), so a tree decoded for solving views them instead
+/// (DecodeFaceClusterTree). Any non-const access to a view (operator[], data, begin, resize)
+/// first copies it into values of its own, so the solver reads its tree through a const
+/// reference.
+
+#include "LargeArray.h"
+
+#include <cstddef>
+#include <memory>
+#include <stdexcept>
+#include <utility>
+
+namespace fcr
+{
+
+template <typename T>
+class FaceClusterTreeArray
+{
+public:
+  FaceClusterTreeArray() = default;
+  FaceClusterTreeArray(const FaceClusterTreeArray& other) { *this = other; }
+  FaceClusterTreeArray(FaceClusterTreeArray&& other) noexcept { *this = std::move(other); }
+  FaceClusterTreeArray& operator=(const FaceClusterTreeArray& other)
+  {
+    if (this != &other)
+    {
+      this->Own = other.Own;
+      this->KeepAlive = other.KeepAlive;
+      this->Point(other);
+    }
+    return *this;
+  }
+  FaceClusterTreeArray& operator=(FaceClusterTreeArray&& other) noexcept
+  {
+    if (this != &other)
+    {
+      this->Own = std::move(other.Own);
+      this->KeepAlive = std::move(other.KeepAlive);
+      this->Point(other);
+      other.Own.clear();
+      other.KeepAlive.reset();
+      other.Sync();
+    }
+    return *this;
+  }
+
+  /// `count` values at data[0], data[stride], ..., which `keepAlive` keeps valid and unchanged.
+  static FaceClusterTreeArray View(const T* data, std::size_t count, std::size_t stride, std::shared_ptr<const void> keepAlive)
+  {
+    FaceClusterTreeArray view;
+    view.Values = data;
+    view.Count = count;
+    view.Stride = stride;
+    view.KeepAlive = std::move(keepAlive);
+    return view;
+  }
+  /// Whether the values are another object's (a view), not this array's own.
+  bool IsView() const { return this->KeepAlive != nullptr; }
+
+  std::size_t size() const { return this->Count; }
+  bool empty() const { return this->Count == 0; }
+  const T& operator[](std::size_t i) const { return this->Values[i * this->Stride]; }
+  T& operator[](std::size_t i)
+  {
+    this->MakeOwn();
+    return this->Own[i];
+  }
+  /// Contiguous values only (a strided view has no such pointer).
+  const T* data() const
+  {
+    this->RequireContiguous();
+    return this->Values;
+  }
+  T* data()
+  {
+    this->MakeOwn();
+    return this->Own.data();
+  }
+  const T* begin() const { return this->data(); }
+  const T* end() const { return this->data() + this->Count; }
+  T* begin() { return this->data(); }
+  T* end() { return this->data() + this->Count; }
+
+  void resize(std::size_t n, const T& value = T())
+  {
+    this->MakeOwn();
+    this->Own.resize(n, value);
+    this->Sync();
+  }
+  void assign(std::size_t n, const T& value)
+  {
+    this->Drop();
+    this->Own.assign(n, value);
+    this->Sync();
+  }
+  template <typename Iterator>
+  void assign(Iterator first, Iterator last)
+  {
+    this->Drop();
+    this->Own.assign(first, last);
+    this->Sync();
+  }
+  void push_back(const T& value)
+  {
+    this->MakeOwn();
+    this->Own.push_back(value);
+    this->Sync();
+  }
+  void pop_back()
+  {
+    this->MakeOwn();
+    this->Own.pop_back();
+    this->Sync();
+  }
+  void clear()
+  {
+    this->Drop();
+    this->Sync();
+  }
+
+  friend bool operator==(const FaceClusterTreeArray& a, const FaceClusterTreeArray& b)
+  {
+    if (a.Count != b.Count)
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < a.Count; ++i)
+    {
+      if (!(a[i] == b[i]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+  friend bool operator!=(const FaceClusterTreeArray& a, const FaceClusterTreeArray& b) { return !(a == b); }
+
+private:
+  void Sync()
+  {
+    this->Values = this->Own.data();
+    this->Count = this->Own.size();
+    this->Stride = 1;
+  }
+  void Point(const FaceClusterTreeArray& other)
+  {
+    if (this->KeepAlive)
+    {
+      this->Values = other.Values;
+      this->Count = other.Count;
+      this->Stride = other.Stride;
+    }
+    else
+    {
+      this->Sync();
+    }
+  }
+  void Drop()
+  {
+    this->KeepAlive.reset();
+    this->Own.clear();
+  }
+  void MakeOwn()
+  {
+    if (!this->KeepAlive)
+    {
+      return;
+    }
+    LargeVector<T> own(this->Count);
+    for (std::size_t i = 0; i < this->Count; ++i)
+    {
+      own[i] = this->Values[i * this->Stride];
+    }
+    this->Own = std::move(own);
+    this->KeepAlive.reset();
+    this->Sync();
+  }
+  void RequireContiguous() const
+  {
+    if (this->Stride != 1)
+    {
+      throw std::logic_error("a strided view of a face cluster tree array has no contiguous data");
+    }
+  }
+
+  LargeVector<T> Own;
+  const T* Values = nullptr;
+  std::size_t Count = 0;
+  std::size_t Stride = 1;
+  std::shared_ptr<const void> KeepAlive;
+};
+
+} // namespace fcr
