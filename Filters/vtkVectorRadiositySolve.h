@@ -270,7 +270,8 @@ public:
    * Keep what a solve prepares from the input's geometry alone (its triangles and the decoded,
    * checked hierarchy) until that geometry changes, so that a solve of the same input with
    * other settings (Epsilon, other materials, the array selection) starts sooner: at a million
-   * triangles about 0.3 to 0.4 s of 1.5 to 1.8 s, with 236 MB held between solves. The
+   * triangles about 0.3 to 0.45 s of 1.5 to 1.8 s, with 44 MB held between solves (the
+   * triangles; the decoded hierarchy is a view of the input's arrays, which it keeps alive). The
    * geometry counts as changed when the input's points, cell arrays or hierarchy field arrays
    * are other objects or their modification times moved: call Modified() on points or arrays
    * edited in place, as VTK asks. Switching Method between FaceCluster and VolumeCluster makes
