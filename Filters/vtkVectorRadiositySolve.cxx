@@ -383,6 +383,7 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->MaximumLinks = static_cast<vtkIdType>(defaults.MaximumLinks);
   this->TimeLimit = defaults.TimeLimitSeconds;
   this->CacheSetup = true;
+  this->GenerateElementOutput = true;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
 }
@@ -597,7 +598,10 @@ int vtkVectorRadiositySolve::RequestData(
     }
     AddSubFaceArrays(solver, output->GetFieldData());
     stages.Output = stages.Lap();
-    BuildElementsOutput(solver, mesh, settings.ThreadCount, elementsOutput);
+    if (this->GenerateElementOutput)
+    {
+      BuildElementsOutput(solver, mesh, settings.ThreadCount, elementsOutput);
+    }
     stages.ElementOutput = stages.Lap();
     AddStatistics(s, this->Method, output->GetFieldData());
     AddStatistics(stages, output->GetFieldData());
@@ -698,4 +702,5 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaximumLinks: " << this->MaximumLinks << "\n";
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "CacheSetup: " << (this->CacheSetup ? "On" : "Off") << "\n";
+  os << indent << "GenerateElementOutput: " << (this->GenerateElementOutput ? "On" : "Off") << "\n";
 }

@@ -33,7 +33,7 @@
  * element hierarchy), as triangles: a cluster or face leaf contributes its input faces (on the
  * mesh's points), a sub-face its own triangle. Cell arrays "ElementId", "ElementLevel",
  * "ElementKind" (0 volume cluster, 1 face cluster, 2 face, 3 sub-face), "ElementSide",
- * "ElementLinks", "FaceId" and "Radiosity".
+ * "ElementLinks", "FaceId" and "Radiosity". With GenerateElementOutput off it stays empty.
  *
  * Method PROGRESSIVE solves the same input instead with progressive (shooting) radiosity on
  * the input faces (Cohen et al. 1988, see fcr::ProgressiveRadiosity), the baseline face cluster
@@ -284,6 +284,19 @@ public:
   vtkBooleanMacro(CacheSetup, bool);
   ///@}
 
+  ///@{
+  /**
+   * Fill output port 1 with the transport elements (one cell per input face, so its memory and
+   * time grow with the mesh: at a million triangles 99 MiB and 0.45 to 0.5 s of a 2.7 to 2.9 s
+   * solve, measured on the museum of Documentation/cost-against-polygons.md). Off leaves port 1
+   * empty, for a solve whose elements nobody looks at (baking radiosity in a script); port 0 is
+   * the same either way. Default on.
+   */
+  vtkSetMacro(GenerateElementOutput, bool);
+  vtkGetMacro(GenerateElementOutput, bool);
+  vtkBooleanMacro(GenerateElementOutput, bool);
+  ///@}
+
   /**
    * Names of the arrays this filter adds.
    */
@@ -341,6 +354,7 @@ protected:
   vtkIdType MaximumLinks;
   double TimeLimit;
   bool CacheSetup;
+  bool GenerateElementOutput;
 
 private:
   /// The geometry a solve prepares from its input (CacheSetup).

@@ -302,9 +302,18 @@
         <Documentation>
           Keep what a solve prepares from the input's geometry alone (its triangles and the checked hierarchy)
           while the input's points, cells and hierarchy arrays are unchanged, so that solving it again with
-          another Epsilon or other materials skips that work: at a million triangles about 0.3 to 0.4 s of 1.5 to
-          1.8 s, with about 240 MB held. Off frees that memory after each solve. The result is the same either way;
-          RadiositySolveSetupReused says whether a solve reused it.
+          another Epsilon or other materials skips that work: at a million triangles about 0.3 to 0.45 s of 1.5 to
+          1.8 s, with about 44 MB held (the triangles; the hierarchy is a view of the input's arrays). Off frees
+          that memory after each solve. The result is the same either way; RadiositySolveSetupReused says whether
+          a solve reused it.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GenerateElementOutput" command="SetGenerateElementOutput" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Fill the Transport Elements output (port 1) with the elements the solution ended on: one cell per
+          input face, about 100 MB and half a second at a million triangles. Off leaves it empty; the Radiosity output
+          is the same either way.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
@@ -362,6 +371,7 @@
         <Property name="NumberOfThreads"/>
         <Property name="Seed"/>
         <Property name="CacheSetup"/>
+        <Property name="GenerateElementOutput"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Radiosity"/>

@@ -231,6 +231,22 @@ class SolverPipeline(unittest.TestCase):
         self.assertMeanNear(elements, EXACT, areas=areas)
         self.assertIsNone(elements.GetFieldData().GetArray("FaceClusterHierarchyTopology"))
 
+    def test_element_output_can_be_left_empty(self):
+        solver = vtkVectorRadiositySolve()
+        self.assertTrue(solver.GetGenerateElementOutput())
+        solver.SetInputData(self.sphere)
+        solver.GenerateElementOutputOff()
+        solver.Update()
+        self.assertEqual(solver.GetOutput(1).GetNumberOfCells(), 0)
+        self.assertEqual(solver.GetOutput(1).GetNumberOfPoints(), 0)
+        self.assertSameRadiosity(solver)  # port 0 as with the elements
+        # On again, the same filter fills port 1 as a fresh one does.
+        solver.GenerateElementOutputOn()
+        solver.Update()
+        self.assertEqual(solver.GetOutput(1).GetNumberOfCells(), self.solver.GetOutput(1).GetNumberOfCells())
+        self.assertTrue((cell_array(solver.GetOutput(1), "ElementId") ==
+                         cell_array(self.solver.GetOutput(1), "ElementId")).all())
+
     def test_sub_faces_average_to_their_face(self):
         scene = lamp_over_floor()
         solver, messages = solve(scene)
