@@ -104,8 +104,9 @@ public:
   template <typename Iterator>
   void assign(Iterator first, Iterator last)
   {
+    LargeVector<T> values(first, last); // before dropping: the range may be this array's own
     this->Drop();
-    this->Own.assign(first, last);
+    this->Own = std::move(values);
     this->Sync();
   }
   void push_back(const T& value)

@@ -1,7 +1,12 @@
 #include "FaceClusterBuilder.h"
+#include "FaceClusterTreeArray.h"
 #include "MeshFixtures.h"
 
 #include <gtest/gtest.h>
+
+#include <memory>
+#include <utility>
+#include <vector>
 
 using namespace fcr;
 
@@ -44,4 +49,36 @@ TEST(FaceClusterTree, ValidateNamesWhatIsBroken)
   tree = Built();
   tree.Roots.push_back(tree.Roots[0]);
   EXPECT_NE(tree.Validate().find("roots"), std::string::npos);
+}
+
+TEST(FaceClusterTree, ArrayViewsKeepTheirMemoryAndCopyOnWrite)
+{
+  // A view whose owner is held by nobody else: the array keeps the memory alive.
+  auto values = std::make_shared<std::vector<double>>(std::vector<double>{ 1, 2, 3, 4, 5, 6 });
+  const double* memory = values->data();
+  FaceClusterTreeArray<double> column = FaceClusterTreeArray<double>::View(memory + 1, 3, 2, std::move(values));
+  const FaceClusterTreeArray<double>& reading = column;
+  ASSERT_TRUE(column.IsView());
+  EXPECT_EQ(reading.size(), 3u);
+  EXPECT_EQ(reading[0], 2.0);
+  EXPECT_EQ(reading[2], 6.0);
+  EXPECT_EQ(&reading[1], memory + 3) << "a strided view reads in place";
+  // Assigning from memory only the view keeps alive: the values are taken before the owner is
+  // let go (under AddressSanitizer a read after the release would fail).
+  auto pair = std::make_shared<std::vector<double>>(std::vector<double>{ 7, 8 });
+  const double* pairMemory = pair->data();
+  FaceClusterTreeArray<double> contiguous = FaceClusterTreeArray<double>::View(pairMemory, 2, 1, std::move(pair));
+  contiguous.assign(pairMemory, pairMemory + 2);
+  EXPECT_FALSE(contiguous.IsView());
+  EXPECT_EQ(std::as_const(contiguous)[0], 7.0);
+  EXPECT_EQ(std::as_const(contiguous)[1], 8.0);
+  // Writing copies the view: the owner's memory stays as it was.
+  column[1] = -1.0;
+  EXPECT_FALSE(column.IsView());
+  EXPECT_EQ(reading[0], 2.0);
+  EXPECT_EQ(reading[1], -1.0);
+  EXPECT_EQ(reading[2], 6.0);
+  column.push_back(9.0);
+  EXPECT_EQ(reading.size(), 4u);
+  EXPECT_EQ(reading[3], 9.0);
 }
