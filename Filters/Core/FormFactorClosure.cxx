@@ -130,7 +130,7 @@ bool IsEnclosed(const TransportElements& elements, Index e, const RayCaster& cas
     // The back of a one-sided face sends nothing, so what it covers is not light the links
     // miss: the leaves of a tree of one-sided triangles see each other's backs, and closing
     // their sums to 1 doubled the error there (L1 4.6% -> 8.8% against the Monte Carlo answer).
-    if (!hit.Hit() || (!twoSided && elements.FaceNormals[hit.Face].dot(direction) >= 0.0))
+    if (!hit.Hit() || (!twoSided && elements.FaceNormal(hit.Face).dot(direction) >= 0.0))
     {
       return false;
     }

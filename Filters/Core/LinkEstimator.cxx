@@ -115,7 +115,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   {
     const Index e = flatSource ? source : receiver;
     flat = this->Elements.Corners(e);
-    flatNormal = this->Elements[e].Side * this->Elements.FaceNormals[this->Elements[e].Node];
+    flatNormal = this->Elements[e].Side * this->Elements.FaceNormal(this->Elements[e].Node);
     flatArea = this->Elements[e].Area;
   }
 

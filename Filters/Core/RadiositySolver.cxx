@@ -762,7 +762,7 @@ void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIr
   for (Index s = element.Begin; s < element.End; ++s)
   {
     const Index f = elements.Volumes.SolverFaces[s];
-    const Vector3 normal = element.Side * elements.FaceNormals[f];
+    const Vector3 normal = element.Side * elements.FaceNormal(f);
     const double area = elements.CumulativeArea[s + 1] - elements.CumulativeArea[s];
     const Vector3 h = (total.Received(normal) + element.ClosureIrradiance).cwiseMax(0.0); // as post-processing
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
@@ -855,7 +855,7 @@ void RadiositySolver::PostProcess()
             h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
             continue;
           }
-          h[f] = (irradianceAt(leaves[i].Total, sign * elements.FaceNormals[f]) +
+          h[f] = (irradianceAt(leaves[i].Total, sign * elements.FaceNormal(f)) +
             elements[leaves[i].Element].ClosureIrradiance)
                    .cwiseMax(0.0);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
@@ -877,7 +877,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = (irradianceAt(lit.Total, leaf.Side * elements.FaceNormals[f]) + leaf.ClosureIrradiance).cwiseMax(0.0);
+    const Vector3 h = (irradianceAt(lit.Total, leaf.Side * elements.FaceNormal(f)) + leaf.ClosureIrradiance).cwiseMax(0.0);
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;

@@ -53,16 +53,6 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
   , MinimumArea(minimumArea)
   , SampleSeed(seed)
 {
-  const Index k = mesh.FaceCount();
-  this->FaceNormals.resize(k);
-  ParallelFor(k, [&](std::int64_t begin, std::int64_t end) {
-    for (Index f = begin; f < end; ++f)
-    {
-      const Vector3 n = mesh.DoubleAreaNormal(f);
-      const double length = n.norm();
-      this->FaceNormals[f] = length > 0.0 ? Vector3(n / length) : Vector3::Zero();
-    }
-  });
   const Index solverCount = static_cast<Index>(this->Volumes.SolverFaces.size());
   this->CumulativeArea.assign(solverCount + 1, 0.0);
   this->CumulativeReflectedArea.assign(solverCount + 1, Vector3::Zero());
@@ -193,7 +183,7 @@ Index TransportElements::AddSubFace(Index face, const std::array<Vector3, 3>& co
   element.SubTriangle = static_cast<Index>(this->SubTriangles.size());
   this->SubTriangles.push_back(corners);
   element.Area = 0.5 * (corners[1] - corners[0]).cross(corners[2] - corners[0]).norm();
-  element.NormalSum = side * element.Area * this->FaceNormals[face];
+  element.NormalSum = side * element.Area * this->FaceNormal(face);
   element.Centroid = (corners[0] + corners[1] + corners[2]) / 3.0;
   for (const Vector3& corner : corners)
   {
@@ -308,7 +298,7 @@ void TransportElements::Sample(
   if (!element.IsCluster())
   {
     const std::array<Vector3, 3> c = this->Corners(e);
-    const Vector3 normal = element.Side * this->FaceNormals[element.Node];
+    const Vector3 normal = element.Side * this->FaceNormal(element.Node);
     for (int k = 0; k < count; ++k)
     {
       points[k] = PointOnTriangle(c[0], c[1], c[2], Fraction(0.5 + k * alpha1 + shift1), Fraction(0.5 + k * alpha2 + shift2));
@@ -338,7 +328,7 @@ void TransportElements::Sample(
     const Triangle& t = this->Mesh.Triangles[face];
     points[k] = PointOnTriangle(this->Mesh.Points[t[0]], this->Mesh.Points[t[1]], this->Mesh.Points[t[2]], u,
       Fraction(0.5 + k * alpha2 + shift2));
-    normals[k] = element.Side * this->FaceNormals[face];
+    normals[k] = element.Side * this->FaceNormal(face);
     if (faces)
     {
       faces[k] = face;

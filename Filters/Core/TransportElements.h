@@ -192,8 +192,14 @@ public:
   const LargeVector<double> NodeRadius;
   const VolumeClusterTree Volumes;
   const double MinimumArea;
-  /// Unit normal of each input face (zero for degenerate faces).
-  LargeVector<Vector3> FaceNormals;
+  /// Unit normal of an input face (zero for a degenerate face), from the mesh: a stored copy
+  /// cost 24 bytes per face for the few the solve asks for outside its post-processing.
+  Vector3 FaceNormal(Index f) const
+  {
+    const Vector3 n = this->Mesh.DoubleAreaNormal(f);
+    const double length = n.norm();
+    return length > 0.0 ? Vector3(n / length) : Vector3::Zero();
+  }
   /// CumulativeArea[s] is the area of the faces before solver position s.
   LargeVector<double> CumulativeArea;
 

@@ -119,7 +119,7 @@ int main(int argc, char** argv)
     {
       const Index e = flatSource ? source : receiver;
       flat = elements.Corners(e);
-      flatNormal = elements[e].Side * elements.FaceNormals[elements[e].Node];
+      flatNormal = elements[e].Side * elements.FaceNormal(elements[e].Node);
       flatArea = elements[e].Area;
     }
     double sum = 0.0;
