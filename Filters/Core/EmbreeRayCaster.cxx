@@ -103,14 +103,6 @@ void EmbreeRayCaster::OccludedSegments(
   int count, const Vector3* from, const Vector3* to, bool* occluded, double margin) const
 {
   constexpr int Width = 16;
-  if (count < 4)
-  {
-    for (int i = 0; i < count; ++i)
-    {
-      occluded[i] = this->Occluded(from[i], to[i], margin);
-    }
-    return;
-  }
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) RTCRay16 rays;

@@ -127,8 +127,8 @@ TEST(EmbreeRayCaster, ClosestHitNamesMeshFacesWhenZeroAreaFacesAreLeftOut)
 
 TEST(EmbreeRayCaster, SegmentsTracedTogetherAnswerAsOneByOne)
 {
-  // Packets of 16 (and the remainders and short batches traced one by one) must give exactly
-  // Occluded's answers: the link estimator's results may not depend on how rays are batched.
+  // Packets of 16 (full, and the last one of a batch partly filled) must give exactly Occluded's
+  // answers: the link estimator's results may not depend on how rays are batched.
   const EmbreeRayCaster caster(Scene(true));
   std::vector<Vector3> from, to;
   for (int i = 0; i < 37; ++i)
