@@ -133,6 +133,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   // First the kernel of every pair as if nothing blocked it, then the rays of the facing pairs,
   // all together (RayCaster::OccludedSegments), then the sums in the pairs' order.
   std::array<double, MaximumSamples> unoccluded;
+  std::array<Vector3, MaximumSamples> directions; // unit, receiver sample to source sample
   std::array<Vector3, MaximumSamples> from, to;
   std::array<bool, MaximumSamples> blocked;
   int cast = 0;
@@ -142,10 +143,8 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     const Vector3& q = y[order[k]];
     const Vector3 d = q - p;
     const double r2 = d.squaredNorm();
-    if (r2 > 0.0)
-    {
-      directionSum += d / std::sqrt(r2);
-    }
+    directions[k] = r2 > 0.0 ? Vector3(d / std::sqrt(r2)) : Vector3::Zero();
+    directionSum += directions[k];
     double kernel = 0.0;
     if (flatSource || flatReceiver)
     {
@@ -159,7 +158,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     }
     else if (r2 > 0.0)
     {
-      const Vector3 w = d / std::sqrt(r2);
+      const Vector3& w = directions[k];
       const double cosR = nx[k].dot(w), cosS = -ny[order[k]].dot(w);
       kernel = cosR > 0.0 && cosS > 0.0 ? cosR * cosS / (Pi * r2) : 0.0;
     }
@@ -187,7 +186,7 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
       else
       {
         ++visible;
-        lightDirection += kernel * (y[order[k]] - x[k]).normalized();
+        lightDirection += kernel * directions[k];
         if (!evenEmission)
         {
           emissionSeen += kernel * this->Elements.Materials.Emission[sf[order[k]]].mean();
