@@ -33,6 +33,28 @@
 namespace fcr
 {
 
+/// Source closure (RadiositySolver::CloseSources). The sums above close what each leaf
+/// receives; what it sends was left to the links, and where those lean low the light is lost
+/// although every receiver's sum is 1: the closure moves the receivers' missing share onto the
+/// links with the largest bounds, which at an emitting torus in a black room were the black
+/// walls' coarse links (carrying nothing), so the torus lost 5.0% of its light to the
+/// near-field links between its bumps, a sphere 1.1%. So each leaf's links (its own and its
+/// ancestors') are also moved, by least squares on their bounds at the source, until what
+/// they deliver comes to what its faces leave with (where the leaf is enclosed; elsewhere only
+/// lowered, and raised by at most a quarter), alternately with the receivers' closure for
+/// this many rounds, ending on the receivers (closing one side moves the other). A source
+/// move never makes a link carry less than nothing. One round: the emitting torus -0.13%,
+/// the sphere 0.00%; two rounds gave +0.10% and 0.00% for one more unit-radiosity gather
+/// per refinement pass, and left a closed room's face sums up to 0.4% off 1 (0.00% now).
+constexpr int SourceClosureRounds = 1;
+
+/// The source closure moves only links into receivers whose mean normal is at least this long
+/// (|S| / A): it delivers its light along each link's vector, shaded at the receiver's samples
+/// one link at a time, which a curved receiver lit from several sides does not receive (the
+/// faces clip the sum of the vectors). Moving them all made the per-face L2 of the tree of
+/// one-sided leaves 0.082 (0.076 without the source closure; `TestSpaceFilling`), at 0.9 0.077.
+constexpr double SourceClosureFlatness = 0.9;
+
 /// Probe rays per leaf, cosine-distributed over the hemispheres of its sample points.
 constexpr int ClosureProbeRays = 32;
 

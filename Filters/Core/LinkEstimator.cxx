@@ -229,6 +229,9 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   const double visibility = static_cast<double>(visible) / facing;
   const double formFactorLimit = std::min(1.0, s.Area / r.Area);
   TransportLink& link = estimate.Link;
+  // What the link delivers per unit radiosity (the scalar form's; the vector forms below set
+  // theirs from their own prediction at the receiver's samples).
+  link.FormFactor = static_cast<float>(std::min(s.Area * mean, formFactorLimit));
   link.PartlyOccluded = visible < facing;
   if (s.IsCluster() && !volumeSource)
   {
@@ -272,13 +275,15 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
     link.Visibility = static_cast<float>(visibility);
     link.CarriesMeanRadiosity = true;
     link.EmissionWeight = static_cast<float>(emissionWeight);
-    double shadingError = 0.0;
+    double shadingError = 0.0, deliveredSum = 0.0;
     for (int k = 0; k < n; ++k)
     {
       const double predicted = visibility * std::max(0.0, nx[k].dot(direction)) * gain / s.Area;
       shadingError += std::abs(predicted - kernels[k]);
+      deliveredSum += predicted;
     }
     shadingError /= n;
+    link.FormFactor = static_cast<float>(s.Area * deliveredSum / n);
     link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
     return estimate;
   };
@@ -355,14 +360,16 @@ LinkEstimate LinkEstimator::Estimate(Index receiver, Index source) const
   // post-processing will shade it, clipped), against the sampled kernel there: the shading
   // error of the vector form over a curved or folded receiver.
   const double sourceTerm = std::max(0.0, -meanNormalS.dot(link.Transport));
-  double shadingError = 0.0;
+  double shadingError = 0.0, deliveredSum = 0.0;
   for (int k = 0; k < n; ++k)
   {
     const double cosine = nx[k].dot(link.Transport);
     const double predicted = visibility * std::max(0.0, cosine) * sourceTerm;
     shadingError += std::abs(predicted - kernels[k]);
+    deliveredSum += predicted;
   }
   shadingError /= n;
+  link.FormFactor = static_cast<float>(s.Area * deliveredSum / n);
 
   link.ErrorFactor = static_cast<float>(r.Area * s.Area * ((highest - lowest) + shadingError + excess));
   return estimate;

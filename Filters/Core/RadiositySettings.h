@@ -51,6 +51,10 @@ struct RadiositySettings
   /// Scale each leaf's irradiance so that its form factors sum to 1 where it is enclosed and
   /// never exceed 1 elsewhere (FormFactorClosure.h); off only to measure what it corrects.
   bool FormFactorClosure = true;
+  /// With FormFactorClosure and face clusters: close what each leaf sends too, so that an
+  /// enclosed leaf's links deliver all the light its faces leave with (FormFactorClosure.h,
+  /// "source closure"); off only to measure what it corrects.
+  bool SourceClosure = true;
   /// Weigh the light a link carries from an opened cluster by what its sample pairs see of the
   /// cluster's uneven reflected radiosity (TransportLink::SourceKernels); off only to measure
   /// what it corrects.

@@ -41,6 +41,15 @@ Vector3 CarriedRadiosity(const TransportElement& element)
                            : Vector3::Zero();
 }
 
+/// Whether the source closure moves a link into receiver r: not one whose pairs were all
+/// blocked (a wall between two rooms: moving those leaked light through it), nor one that
+/// delivers nothing, nor one into a receiver that is not nearly flat (FormFactorClosure.h,
+/// SourceClosureFlatness).
+bool CarriesSourceClosure(const TransportElement& r, const TransportLink& link)
+{
+  return link.Visibility > 0.0f && link.FormFactor > 0.0f && r.NormalSum.norm() >= SourceClosureFlatness * r.Area;
+}
+
 /// An element's mean irradiance per channel, from its scalar power (0 where it reflects nothing).
 Vector3 MeanIrradiance(const TransportElement& element)
 {
@@ -333,6 +342,12 @@ void RadiositySolver::Gather(bool unitRadiosity)
         };
         const bool flat = !r.IsCluster() && r.Area > 0.0;
         const Vector3 normal = flat ? Vector3(r.NormalSum / r.Area) : Vector3::Zero();
+        // The source closure's light through a link (power per unit of its bound squared):
+        // shaded as the link's own light where the link has a vector, else evenly.
+        auto sourceClosure = [&](const TransportElement& s) {
+          return unitRadiosity ? Vector3(Vector3::Constant(s.SourceClosureArea)) : s.SourceClosurePower;
+        };
+        Vector3 evenClosure = Vector3::Zero(); // mean irradiance over r's faces
         // What a link carries of its source's light, split into the part that is emitted and the
         // reflected rest: each counts as much as the link's samples see of it
         // (TransportLink::EmissionWeight, TransportLink::SourceKernels).
@@ -355,6 +370,11 @@ void RadiositySolver::Gather(bool unitRadiosity)
               if (r.Area > 0.0)
               {
                 bound(link.ErrorFactor / r.Area, unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area));
+                if (s.SourceClosureArea != 0.0 && CarriesSourceClosure(r, link))
+                {
+                  const double b = link.ErrorFactor / s.Area;
+                  evenClosure += (b * b / r.Area) * sourceClosure(s);
+                }
               }
             }
             continue;
@@ -384,11 +404,21 @@ void RadiositySolver::Gather(bool unitRadiosity)
             const double facing = s.NormalSum.dot(m);
             toward = weighed(link, -(s.Power.transpose() * m) + facing * s.Emission, -facing * s.Emission);
           }
-          gathered.Add(m, link.Visibility * toward);
+          Vector3 carried = link.Visibility * toward;
           if (s.Area > 0.0 && r.Area > 0.0)
           {
             bound(link.ErrorFactor / r.Area, unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area));
+            if (s.SourceClosureArea != 0.0 && CarriesSourceClosure(r, link))
+            {
+              // Along the link's vector, which delivers FormFactor per unit radiosity; a link
+              // that sends less does not send less than nothing.
+              const double b = link.ErrorFactor / s.Area;
+              const double unitToward = link.CarriesMeanRadiosity ? 1.0 : std::max(0.0, -s.NormalSum.dot(m));
+              const Vector3 moved = (link.Visibility * unitToward * b * b / (r.Area * link.FormFactor)) * sourceClosure(s);
+              carried += moved.cwiseMax(-carried);
+            }
           }
+          gathered.Add(m, carried);
         }
         if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster && r.Area > 0.0)
         {
@@ -408,6 +438,21 @@ void RadiositySolver::Gather(bool unitRadiosity)
           else if (meanNormalLength > 0.05)
           {
             gathered.Add(r.NormalSum.normalized(), (selfFormFactor / meanNormalLength) * radiosity);
+          }
+          evenClosure += (selfFormFactor * selfFormFactor / r.Area) * sourceClosure(r);
+        }
+        if (!evenClosure.isZero())
+        {
+          // Along the receiver's mean normal, scaled so the mean over its faces receives it.
+          const double meanNormalLength = r.NormalSum.norm() / r.Area;
+          if (scalar)
+          {
+            gathered.Used |= 1u;
+            gathered.Vectors[0].row(0) += evenClosure.transpose().cast<float>();
+          }
+          else if (meanNormalLength > 0.05)
+          {
+            gathered.Add(r.NormalSum.normalized(), evenClosure / meanNormalLength);
           }
         }
         r.Irradiance = gathered;
@@ -499,7 +544,7 @@ void RadiositySolver::CloseFormFactors()
 }
 
 template <typename Visit>
-void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
+void RadiositySolver::ForEachSentLink(Index e, Visit&& visit) const
 {
   const TransportElements& elements = *this->Hierarchy;
   const TransportElement& r = elements[e];
@@ -517,14 +562,149 @@ void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
     {
       continue; // the gather takes nothing from it (the source lies behind a flat receiver)
     }
-    visit(link.ErrorFactor / r.Area, Vector3(s.ScalarPower / s.Area));
+    visit(link, link.Source, static_cast<double>(link.FormFactor), link.ErrorFactor / r.Area,
+      CarriesSourceClosure(r, link) ? link.ErrorFactor / s.Area : 0.0);
   }
   if (r.SelfLinkOpen && r.Kind == ElementKind::FaceCluster)
   {
-    // The whole self transfer is an estimate: its bound is the form factor itself, and it
-    // carries the radiosity the power vector does (as the gather sends it).
-    visit(r.SelfTransfer / r.Area, CarriedRadiosity(r));
+    const double f = r.SelfTransfer / r.Area;
+    visit(TransportLink(), e, f, f, f);
   }
+}
+
+void RadiositySolver::CloseSources(bool close)
+{
+  TransportElements& elements = *this->Hierarchy;
+  const Index count = elements.Count();
+  if (!close)
+  {
+    for (Index e = 0; e < count; ++e)
+    {
+      TransportElement& element = elements[e];
+      element.SourceClosureFactor = element.SourceClosureArea = 0.0;
+      element.SourceClosurePower.setZero();
+    }
+    return;
+  }
+  // Per element as a source, per unit radiosity: the power its links send of its emission
+  // (with their emission weights) and of its reflected light (with their reflection
+  // weights), with what the receivers' closure moved on them; and the squares of their bounds
+  // as the source's form factors (the links' standard deviations there).
+  std::vector<double> emitted(count, 0.0), reflected(count, 0.0), squares(count, 0.0);
+  for (Index e = 0; e < count; ++e)
+  {
+    const double area = elements[e].Area;
+    this->ForEachSentLink(e, [&](const TransportLink& link, Index source, double formFactor, double, double sourceBound) {
+      const bool self = link.Source < 0;
+      emitted[source] += area * formFactor * (self ? 1.0 : link.EmissionWeight);
+      reflected[source] += area * formFactor * (self ? 1.0 : this->ReflectionWeight(link).mean());
+      squares[source] += sourceBound * sourceBound;
+    });
+  }
+  // The receivers' moves (ClosureMove): per element, the sum of A f over the leaves below whose
+  // moves reach no bound (each link then moves by f b^2), pulled up the tree (children come
+  // after their parents); the others link by link.
+  std::vector<double> receiverFactors(count, 0.0);
+  std::vector<double> largest(count, 0.0); // the largest bound reaching each element
+  for (Index e = 0; e < count; ++e)
+  {
+    const Index parent = elements[e].Parent;
+    largest[e] = std::max(parent >= 0 ? largest[parent] : 0.0, this->BoundSums[e].Largest);
+    const TransportElement& leaf = elements[e];
+    if (!leaf.IsLeaf() || leaf.ClosureFactor == 0.0)
+    {
+      continue;
+    }
+    if (std::abs(leaf.ClosureFactor) * largest[e] <= 1.0)
+    {
+      receiverFactors[e] = leaf.Area * leaf.ClosureFactor;
+      continue;
+    }
+    for (Index a = e; a >= 0; a = elements[a].Parent)
+    {
+      this->ForEachSentLink(a, [&](const TransportLink&, Index source, double, double bound, double) {
+        const double move = leaf.Area * ClosureMove(leaf.ClosureFactor, bound);
+        emitted[source] += move;
+        reflected[source] += move;
+      });
+    }
+  }
+  for (Index e = count - 1; e > 0; --e)
+  {
+    receiverFactors[elements[e].Parent] += receiverFactors[e];
+  }
+  for (Index e = 0; e < count; ++e)
+  {
+    if (receiverFactors[e] == 0.0)
+    {
+      continue;
+    }
+    this->ForEachSentLink(e, [&](const TransportLink&, Index source, double, double bound, double) {
+      const double move = receiverFactors[e] * bound * bound;
+      emitted[source] += move;
+      reflected[source] += move;
+    });
+  }
+  // Each leaf's factor: what it sends over its area through its own and its ancestors' links,
+  // against what its faces leave with (per unit of what its power vector carries), closed
+  // where it is enclosed (elsewhere only lowered), raised by at most a quarter, shared among
+  // those links by least squares with their bounds as standard deviations.
+  for (Index e = 0; e < count; ++e)
+  {
+    TransportElement& element = elements[e];
+    element.SourceClosureFactor = element.SourceClosureArea = 0.0;
+    element.SourceClosurePower.setZero();
+  }
+  for (Index e = 0; e < count; ++e)
+  {
+    TransportElement& s = elements[e];
+    if (!s.IsLeaf() || !(s.Area > 0.0))
+    {
+      continue;
+    }
+    double sentEmitted = 0.0, sentReflected = 0.0, bounds = 0.0;
+    for (Index a = e; a >= 0; a = elements[a].Parent)
+    {
+      if (elements[a].Area > 0.0)
+      {
+        sentEmitted += emitted[a] / elements[a].Area;
+        sentReflected += reflected[a] / elements[a].Area;
+        bounds += squares[a];
+      }
+    }
+    const Vector3 carried = CarriedRadiosity(s);
+    const double radiosity = carried.mean(), leaving = s.SampledLeaving.mean();
+    const double emittedShare = radiosity > 0.0 ? std::clamp(s.Emission.mean() / radiosity, 0.0, 1.0) : 1.0;
+    const double sent = emittedShare * sentEmitted + (1.0 - emittedShare) * sentReflected;
+    // SampledLeaving is 0 until a push-pull reaches a new leaf.
+    const double wanted = radiosity > 0.0 && leaving > 0.0 ? std::clamp(leaving / radiosity, 0.5, 2.0) : 1.0;
+    double target = s.Enclosed > 0 ? std::min(wanted, 1.25 * sent) : std::min(wanted, sent);
+    if (!(bounds > 0.0) || target == sent)
+    {
+      continue;
+    }
+    s.SourceClosureFactor = (target - sent) / bounds;
+    s.SourceClosureArea = s.SourceClosureFactor * s.Area;
+    s.SourceClosurePower = s.SourceClosureArea * carried;
+  }
+  for (Index e = count - 1; e > 0; --e)
+  {
+    const TransportElement& child = elements[e];
+    elements[child.Parent].SourceClosureArea += child.SourceClosureArea;
+    elements[child.Parent].SourceClosurePower += child.SourceClosurePower;
+  }
+}
+
+template <typename Visit>
+void RadiositySolver::ForEachLinkBound(Index e, Visit&& visit) const
+{
+  const TransportElements& elements = *this->Hierarchy;
+  this->ForEachSentLink(e, [&](const TransportLink& link, Index source, double, double bound, double) {
+    // The open self link's whole transfer is an estimate: its bound is the form factor itself,
+    // and it carries the radiosity the power vector does (as the gather sends it).
+    const TransportElement& s = elements[source];
+    visit(bound, link.Source < 0 ? CarriedRadiosity(s) : Vector3(s.ScalarPower / s.Area));
+  });
 }
 
 void RadiositySolver::ApplyClosure(Index e, const ClosureSums& above)
@@ -602,16 +782,34 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
       element.Power = element.NormalSum * b.transpose();
       element.ScalarPower = element.Area * Reflect(element.Reflectance, lit, element.Emission);
       element.PeakRadiosity = static_cast<float>(b.mean());
+      element.SampledLeaving = b;
+      if (element.IsCluster() && length < 0.999 * element.Area)
+      {
+        // A curved leaf's faces, each shaded by its own normal, leave with more or less than
+        // its power vector carries: what the source closure must deliver.
+        const Eigen::Vector3f* normals = elements.SampleNormals(e);
+        const std::int32_t* faces = elements.SampleFaces(e);
+        Vector3 leaving = Vector3::Zero();
+        for (int k = 0; k < elements.SamplesPerElement; ++k)
+        {
+          const Vector3 received = (total.Received(normals[k].cast<double>()) + element.ClosureIrradiance).cwiseMax(0.0);
+          leaving += Reflect(this->Materials.Reflectance[faces[k]], received, this->Materials.Emission[faces[k]]);
+        }
+        element.SampledLeaving = leaving / elements.SamplesPerElement;
+      }
+      element.SourceClosurePower = (element.SourceClosureFactor * element.Area) * b;
       return;
     }
     const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
     element.Power = element.NormalSum * b.transpose();
     element.ScalarPower = element.Area * b;
     element.PeakRadiosity = static_cast<float>(b.mean());
+    element.SampledLeaving = b;
+    element.SourceClosurePower = (element.SourceClosureFactor * element.Area) * b;
     return;
   }
   Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
-  Vector3 scalarPower = Vector3::Zero();
+  Vector3 scalarPower = Vector3::Zero(), sourceClosure = Vector3::Zero();
   float peak = 0.0f;
   for (int i = 0; i < element.ChildCount; ++i)
   {
@@ -619,11 +817,13 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
     this->PushPull(child, total);
     power += elements[child].Power;
     scalarPower += elements[child].ScalarPower;
+    sourceClosure += elements[child].SourceClosurePower;
     peak = std::max(peak, elements[child].PeakRadiosity);
   }
   TransportElement& again = elements[e];
   again.Power = power;
   again.ScalarPower = scalarPower;
+  again.SourceClosurePower = sourceClosure;
   again.PeakRadiosity = peak;
 }
 
@@ -976,6 +1176,20 @@ bool RadiositySolver::Solve(const Progress& progress)
     if (settings.FormFactorClosure && (splits > 0 || this->Stats.RefinementPasses == 0) && !this->Stats.Aborted)
     {
       this->CloseFormFactors(); // the links changed: so did the leaves' form factor sums
+      if (settings.SourceClosure && !settings.VolumeClustering)
+      {
+        // Alternately what the leaves send and what they receive (each closes one side of the
+        // transport and moves the other), ending on the receivers. Not once a budget stopped
+        // refinement: links over their bounds would move by more than their error (a solve
+        // stopped at a quarter of its elements then absorbed 0.50% more than it emitted,
+        // 0.08% without the source closure).
+        const bool withinBounds = this->Stats.BudgetReached == Budget::None;
+        for (int round = 0; round < SourceClosureRounds; ++round)
+        {
+          this->CloseSources(withinBounds);
+          this->CloseFormFactors();
+        }
+      }
     }
     if (this->Stats.BudgetReached == Budget::None)
     {

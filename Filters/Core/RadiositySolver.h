@@ -85,6 +85,20 @@ private:
   void Gather(bool unitRadiosity = false);
   /// Sets every leaf's ClosureFactor from its form factor sum (FormFactorClosure.h).
   void CloseFormFactors();
+  /// After CloseFormFactors: every leaf's SourceClosureFactor, so that what the leaf sends
+  /// (over its own and its ancestors' links, with the moves CloseFormFactors made on them)
+  /// comes to what its faces leave with where it is enclosed (FormFactorClosure.h); with
+  /// `close` false, clears them.
+  void CloseSources(bool close = true);
+  /// Calls visit(source, form factor, emission weight, reflection weight, bound at the
+  /// receiver, bound at the source) for each link the gather takes light from into element e
+  /// (its own links and its open self link), as ForEachLinkBound lists them.
+  template <typename Visit>
+  void ForEachSentLink(Index e, Visit&& visit) const;
+  /// After CloseFormFactors: every leaf's emission closure factor, so that what each leaf
+  /// sends (its links' and its ancestors' form factors, with the receivers' closure moves)
+  /// sums to 1 where it is enclosed; sets EmissionClosure.
+  void CloseEmission();
   /// The sums over links of what the closure moves: their bounds (as form factors), squared
   /// bounds, and each times its source's radiosity; the largest bound.
   struct ClosureSums

@@ -42,6 +42,10 @@ struct TransportLink
   float Visibility = 0.0f;
   /// The link's error per unit radiosity of its source (area^2 times kernel spread).
   float ErrorFactor = 0.0f;
+  /// What the link delivers to its receiver per unit radiosity of its source, as a form factor:
+  /// its transport at the receiver's sample points, each clipped by its own normal as the faces
+  /// will be shaded (the source closure sums it over the links leaving each element).
+  float FormFactor = 0.0f;
   bool PartlyOccluded = false;
   /// The link delivers E = v m B, B the source's mean radiosity (with the weights below), not
   /// v m max(0, -m . P): links from volume clusters under volume clustering, and links from face
@@ -130,6 +134,17 @@ struct TransportElement
   Vector3 ClosureIrradiance = Vector3::Zero();
   double ClosureFactor = 0.0;
   std::int8_t Enclosed = -1;
+  /// Source closure (FormFactorClosure.h, RadiositySolver::CloseSources): SourceClosureFactor,
+  /// leaves only, the factor c by which the links leaving the leaf (its own and its
+  /// ancestors') move their form factors; over the leaves below, the sums of c A (for the
+  /// gather at unit radiosity) and of c A B (B as the power vector carries it, pulled up by
+  /// push-pull).
+  double SourceClosureFactor = 0.0;
+  double SourceClosureArea = 0.0;
+  Vector3 SourceClosurePower = Vector3::Zero();
+  /// Leaves: the mean radiosity their faces leave with, as post-processing will shade them,
+  /// at their sample points; for a curved leaf it differs from what its power vector carries.
+  Vector3 SampledLeaving = Vector3::Zero();
 
   std::vector<TransportLink> Links;
 

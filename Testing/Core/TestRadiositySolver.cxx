@@ -258,10 +258,10 @@ TEST(RadiositySolver, EnergyBalanceOfAnEmittingObjectInABlackRoom)
   // An object emitting evenly in a black room (rho 0 everywhere): all its light must land on
   // the walls or on itself. A closed object's power vector cancels, so what it sends depends
   // on the links' samples alone. Measured at the default Epsilon (Documentation/solver.md,
-  // "Self links"): the sphere (convex) -1.1% (-3.1% before grazing links carried their
-  // source's mean radiosity), the bumpy torus -5.0% (-12.6% before: it sent itself 2.3% of its
-  // emission instead of 12.6%, as self links whose samples all missed the fold were closed).
-  // The 0.5% is not met here; the guards would catch either old behaviour.
+  // "Closing what the leaves send"): the sphere (convex) 0.000%, the bumpy torus -0.14% with
+  // the source closure (FormFactorClosure.h); -1.1% and -5.0% without it, -3.1% and -12.6%
+  // before grazing links carried their source's mean radiosity and the self links of folds
+  // were refined by their bound.
   auto residual = [](const TriangleMesh& object, const char* what) {
     Index walls = 0;
     SolvedScene scene = EmittingObjectInABlackRoom(object, walls);
@@ -269,8 +269,8 @@ TEST(RadiositySolver, EnergyBalanceOfAnEmittingObjectInABlackRoom)
     Measured(what, (s.AbsorbedPower - s.EmittedPower) / s.EmittedPower, *scene.Solver);
     return s.EnergyResidual;
   };
-  EXPECT_LT(residual(IcoSphere(4, 0.8), "emitting sphere, 5,120 faces: (absorbed - emitted) / emitted"), 0.02);
-  EXPECT_LT(residual(BumpyTorus(70), "emitting torus, 19,600 faces: (absorbed - emitted) / emitted"), 0.07);
+  EXPECT_LT(residual(IcoSphere(4, 0.8), "emitting sphere, 5,120 faces: (absorbed - emitted) / emitted"), 0.005);
+  EXPECT_LT(residual(BumpyTorus(70), "emitting torus, 19,600 faces: (absorbed - emitted) / emitted"), 0.005);
 }
 
 TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
