@@ -576,14 +576,14 @@ void RadiositySolver::CloseSources(bool close)
 {
   TransportElements& elements = *this->Hierarchy;
   const Index count = elements.Count();
+  for (Index e = 0; e < count; ++e)
+  {
+    TransportElement& element = elements[e];
+    element.SourceClosureFactor = element.SourceClosureArea = 0.0;
+    element.SourceClosurePower.setZero();
+  }
   if (!close)
   {
-    for (Index e = 0; e < count; ++e)
-    {
-      TransportElement& element = elements[e];
-      element.SourceClosureFactor = element.SourceClosureArea = 0.0;
-      element.SourceClosurePower.setZero();
-    }
     return;
   }
   // Per element as a source, per unit radiosity: the power its links send of its emission
@@ -651,12 +651,6 @@ void RadiositySolver::CloseSources(bool close)
   // those links by least squares with their bounds as standard deviations.
   for (Index e = 0; e < count; ++e)
   {
-    TransportElement& element = elements[e];
-    element.SourceClosureFactor = element.SourceClosureArea = 0.0;
-    element.SourceClosurePower.setZero();
-  }
-  for (Index e = 0; e < count; ++e)
-  {
     TransportElement& s = elements[e];
     if (!s.IsLeaf() || !(s.Area > 0.0))
     {
@@ -678,7 +672,7 @@ void RadiositySolver::CloseSources(bool close)
     const double sent = emittedShare * sentEmitted + (1.0 - emittedShare) * sentReflected;
     // SampledLeaving is 0 until a push-pull reaches a new leaf.
     const double wanted = radiosity > 0.0 && leaving > 0.0 ? std::clamp(leaving / radiosity, 0.5, 2.0) : 1.0;
-    double target = s.Enclosed > 0 ? std::min(wanted, 1.25 * sent) : std::min(wanted, sent);
+    const double target = s.Enclosed > 0 ? std::min(wanted, 1.25 * sent) : std::min(wanted, sent);
     if (!(bounds > 0.0) || target == sent)
     {
       continue;

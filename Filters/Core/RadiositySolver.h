@@ -90,9 +90,10 @@ private:
   /// comes to what its faces leave with where it is enclosed (FormFactorClosure.h); with
   /// `close` false, clears them.
   void CloseSources(bool close = true);
-  /// Calls visit(source, form factor, emission weight, reflection weight, bound at the
-  /// receiver, bound at the source) for each link the gather takes light from into element e
-  /// (its own links and its open self link), as ForEachLinkBound lists them.
+  /// Calls visit(link, source, form factor, bound at the receiver, bound at the source) for each
+  /// link the gather takes light from into element e (its own links, then its open self link,
+  /// passed as a default TransportLink whose Source is -1, with source e); the bound at the
+  /// source is 0 for links the source closure does not move (CarriesSourceClosure).
   template <typename Visit>
   void ForEachSentLink(Index e, Visit&& visit) const;
   /// After CloseFormFactors: every leaf's emission closure factor, so that what each leaf
