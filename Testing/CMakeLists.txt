@@ -234,6 +234,22 @@ add_test(NAME Benchmark.ErrorAgainstTimeSmoke
 set_tests_properties(Benchmark.ErrorAgainstTimeSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "error: ;Traceback")
 
+# The same on a scene of the user's own (--mesh): a mesh file with its materials, and one without.
+add_test(NAME Benchmark.ErrorAgainstTimeOwnMeshSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
+    --mesh "${CMAKE_SOURCE_DIR}/Data/cornell_box_coarse.vtp"
+    --epsilons 1e-2 --volume-epsilons 1e-2 --tolerances 5e-1 --paths 4 --runs 1 --images
+    --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeOwnMesh" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeOwnMesh")
+set_tests_properties(Benchmark.ErrorAgainstTimeOwnMeshSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
+  FAIL_REGULAR_EXPRESSION "error: ;Traceback")
+add_test(NAME Benchmark.ErrorAgainstTimeOwnMeshWithoutMaterials
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
+    --mesh "${CMAKE_SOURCE_DIR}/Data/bunny.vtp" --default-reflectance 0.5
+    --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeNoMaterials" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeNoMaterials")
+set_tests_properties(Benchmark.ErrorAgainstTimeOwnMeshWithoutMaterials PROPERTIES TIMEOUT 60 ENVIRONMENT "${fcr_python_env}"
+  PASS_REGULAR_EXPRESSION "bunny.vtp has no cell array 'Emission'"
+  FAIL_REGULAR_EXPRESSION "Traceback")
+
 # Cost against polygon count on the museum (run by hand, see Documentation/cost-against-polygons.md),
 # and its smoke run: three tiny sizes, every method, coarse settings.
 add_test(NAME Benchmark.CostAgainstPolygonsSmoke

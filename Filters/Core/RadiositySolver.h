@@ -96,10 +96,6 @@ private:
   /// source is 0 for links the source closure does not move (CarriesSourceClosure).
   template <typename Visit>
   void ForEachSentLink(Index e, Visit&& visit) const;
-  /// After CloseFormFactors: every leaf's emission closure factor, so that what each leaf
-  /// sends (its links' and its ancestors' form factors, with the receivers' closure moves)
-  /// sums to 1 where it is enclosed; sets EmissionClosure.
-  void CloseEmission();
   /// The sums over links of what the closure moves: their bounds (as form factors), squared
   /// bounds, and each times its source's radiosity; the largest bound.
   struct ClosureSums

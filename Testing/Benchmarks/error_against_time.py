@@ -1,4 +1,5 @@
 """/usr/bin/python3 Testing/Benchmarks/error_against_time.py [--scenes cornell_box,bunny_box,museum] [--out Documentation] [--cache DIR] ...
+   /usr/bin/python3 Testing/Benchmarks/error_against_time.py --mesh MY_SCENE.obj [--out DIR] ...
 
 Error against time, issue 5's first chart, on each of --scenes (benchmark_scenes.py: the Cornell
 box, the bunny in a finely tessellated Cornell box, the museum): face cluster radiosity (Method
@@ -17,10 +18,19 @@ method and value in an existing CSV, so methods and settings can be added one at
 prints per scene the table of the fastest setting of each method that reaches each error in the
 scene's targets (Documentation/methods.md quotes runs). PYTHONPATH=build/python; matplotlib
 (python3-matplotlib) draws the charts; --images needs an X server (xvfb-run -a).
+
+--mesh charts a scene of your own instead: any mesh file `python3 -m fcr solve` reads, with its
+materials as that command takes them (cell arrays --reflectance and --emission, an .obj's .mtl, or
+--default-reflectance), named after the file (MY_SCENE: error-against-time-MY_SCENE.csv), measured
+with the sweeps of OWN_SCENE_SWEEP unless --epsilons and the like say otherwise, its pictures from
+a camera fitted to its bounds; its CSV and chart go to the current directory unless --out says
+where (never into Documentation/ by default).
 """
 import argparse
 import csv
+import hashlib
 import os
+import re
 import statistics
 import sys
 import time
@@ -28,7 +38,9 @@ import time
 from typing import NamedTuple
 
 import benchmark_scenes
-from fcr import files, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference, vtkVectorRadiositySolve
+from fcr import cli, files, materials, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference
+from fcr.messages import MessageCollector
+from fcr import vtkVectorRadiositySolve
 
 SOURCE = benchmark_scenes.SOURCE
 # The methods and their accuracy knob, in the charts' order; a method the build lacks is skipped.
@@ -70,13 +82,83 @@ SWEEPS = {
 }
 
 
+# A scene of the user's own (--mesh): sweeps that reach from a coarse answer to a few percent in
+# minutes on a scene of some 10k to 100k faces; Progressive capped as on the bunny box, since its
+# cost grows with the square of the faces; errors of region means, robust to the reference's noise.
+OWN_SCENE_SWEEP = dict(values={"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5),
+                               "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
+                               "Progressive": (5e-1, 3e-1, 1e-1)},
+                       paths=256, grid=8, table_metric="region_l1", targets=(0.2, 0.1, 0.05, 0.03),
+                       maximum_shots=6000)
+
+
+class SceneError(Exception):
+    """A scene the benchmark cannot chart (a --mesh it cannot read, or one a filter refused),
+    with what to do about it."""
+
+
+def _named_like(array, name):
+    copy = array.NewInstance()
+    copy.ShallowCopy(array)
+    copy.SetName(name)
+    return copy
+
+
+def own_scene(args):
+    """The user's --mesh as a benchmark_scenes.Scene, its materials under the names every method
+    and the reference read (Reflectance, Emission), and its name for the output files."""
+    try:
+        mesh = files.read_mesh(args.mesh)
+        notes = materials.add_materials(mesh, args.mesh, args.reflectance, args.emission, args.default_reflectance)
+    except (files.MeshFileError, materials.MaterialError) as error:
+        raise SceneError(str(error)) from None
+    for note in notes:
+        print(f"materials: {note}")
+    problem = cli.missing_materials(mesh, args)
+    if problem:
+        raise SceneError(problem.replace("Or try a ready-made scene: python3 -m fcr scene --help",
+                                            "Or chart a ready-made scene: --scenes"))
+    cells = mesh.GetCellData()
+    for name, default in ((args.reflectance, "Reflectance"), (args.emission, "Emission")):
+        if name != default:
+            cells.RemoveArray(default)
+            cells.AddArray(_named_like(cells.GetArray(name), default))
+    if mesh.GetNumberOfCells() == 0:
+        raise SceneError(f"{args.mesh} holds no faces")
+    emission = cells.GetArray("Emission")
+    if emission.GetRange(-1)[1] <= 0.0:
+        raise SceneError(f"{args.mesh}: no face emits (its '{args.emission}' array is 0 everywhere), so there is "
+                            f"no light to compare the methods on; give the lights an emission (W per unit area)")
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(args.mesh))[0]) or "mesh"
+    name = stem if stem not in SWEEPS else "own_" + stem
+    description = f"{os.path.basename(args.mesh)}, {mesh.GetNumberOfCells():,} faces"
+    return name, benchmark_scenes.Scene(mesh, cli.chosen_camera(args.camera, mesh), description)
+
+
+def mesh_fingerprint(mesh):
+    """A short hash of the mesh's points, faces and materials: the cache key of a --mesh's
+    reference (two files of one name and face count must not share a reference)."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    digest = hashlib.sha1()
+    digest.update(vtk_to_numpy(mesh.GetPoints().GetData()).tobytes())
+    polys = mesh.GetPolys()
+    for array in (polys.GetOffsetsArray(), polys.GetConnectivityArray()):
+        digest.update(vtk_to_numpy(array).astype(numpy.int64).tobytes())
+    for name in ("Reflectance", "Emission"):
+        digest.update(vtk_to_numpy(mesh.GetCellData().GetArray(name)).astype(numpy.float64).tobytes())
+    return digest.hexdigest()[:12]
+
+
 def numbers(text):
     return [float(v) for v in text.split(",") if v]
 
 
-def cached_reference(scene, mesh, paths, seed, threads, cache):
+def cached_reference(scene, mesh, paths, seed, threads, cache, fingerprint=""):
     """The Monte Carlo reference with `paths` per face, read from `cache` when computed before."""
-    path = os.path.join(cache, f"{scene}_{mesh.GetNumberOfCells()}_reference_{paths}_seed{seed}.vtp")
+    key = f"_{fingerprint}" if fingerprint else ""
+    path = os.path.join(cache, f"{scene}_{mesh.GetNumberOfCells()}{key}_reference_{paths}_seed{seed}.vtp")
     if os.path.isfile(path):
         print(f"reference: {path} (cached)", flush=True)
         return files.read_mesh(path)
@@ -86,7 +168,10 @@ def cached_reference(scene, mesh, paths, seed, threads, cache):
     reference.SetSeed(seed)
     reference.SetNumberOfThreads(threads)
     start = time.monotonic()
+    messages = MessageCollector(reference)
     reference.Update()
+    if messages.errors:
+        raise SceneError(f"{scene}: vtkRadiosityReference refused it: {messages.errors[0]}")
     print(f"reference: {paths} paths per face in {time.monotonic() - start:.1f} s -> {path}", flush=True)
     os.makedirs(cache, exist_ok=True)
     files.write_mesh(reference.GetOutput(), path)
@@ -114,7 +199,10 @@ def run(method, knob, value, hierarchy_output, threads, runs, single_above, maxi
         else:
             solver.SetTimeLimit(time_limit)
         start, start_cpu = time.monotonic(), time.process_time()
+        messages = MessageCollector(solver)
         solver.Update()
+        if messages.errors:
+            raise SceneError(f"{method} refused it: {messages.errors[0]}")
         seconds.append(time.monotonic() - start)
         cpu.append(time.process_time() - start_cpu)
     return statistics.median(seconds), statistics.median(cpu), len(seconds), solver.GetOutput()
@@ -260,7 +348,8 @@ def measure_scene(scene, args):
     mesh = scene_data.mesh
     paths = args.paths or sweep.paths
     print(f"{scene}: {scene_data.description}", flush=True)
-    reference = cached_reference(scene, mesh, paths, args.seed, args.threads, args.cache)
+    fingerprint = mesh_fingerprint(mesh) if scene == args.own_scene else ""
+    reference = cached_reference(scene, mesh, paths, args.seed, args.threads, args.cache, fingerprint)
     regions = metrics.grid_regions(reference, sweep.grid)
     print(f"regions: {len(set(regions.tolist()))} ({sweep.grid}^3 grid x 6 directions, "
           f"{mesh.GetNumberOfCells() / len(set(regions.tolist())):.0f} faces each on average)")
@@ -306,12 +395,33 @@ def measure_scene(scene, args):
                   f"(reference noise {e.reference_noise_l1:.4f}, {e.reference_noise_l2:.4f}); regions L1 {g.l1:.4f}, "
                   f"L2 {g.l2:.4f} (noise {g.reference_noise_l1:.4f}, {g.reference_noise_l2:.4f}){shown}", flush=True)
     rows.sort(key=lambda r: (list(KNOBS).index(r["method"]), -r["value"]))  # each sweep from coarse to fine
+    metric = sweep.table_metric
+    measured_errors = [r[metric] for r in rows if r.get(metric) is not None]
+    noise = rows[0].get("noise_" + metric) if rows else None
+    if measured_errors and noise is not None and noise > 0.5 * min(measured_errors):
+        # The error axis is only to be trusted where the reference's noise is well below it.
+        print(f"note: the reference's own noise ({METRIC_NAMES[metric]} {noise:.4f}) is over half the smallest error "
+              f"measured ({min(measured_errors):.4f}): the errors measure the reference as much as the methods; "
+              f"--paths {4 * paths} halves its noise", flush=True)
     return rows, measured
 
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--scenes", default="cornell_box", help=f"comma-separated, of {', '.join(SWEEPS)}")
+    parser.add_argument("--mesh", help="chart this scene of your own instead (any mesh file `python3 -m fcr solve` "
+                                       "reads, with reflectance and emission); see the description above")
+    parser.add_argument("--reflectance", default="Reflectance",
+                        help="--mesh: the cell array of per-face reflectance (default Reflectance)")
+    parser.add_argument("--emission", default="Emission",
+                        help="--mesh: the cell array of per-face emission, W per unit area (default Emission)")
+    parser.add_argument("--default-reflectance", type=cli.reflectance_option, metavar="R",
+                        help="--mesh: the grey reflectance of faces the file gives none")
+    parser.add_argument("--camera", type=cli.camera_option, default="auto",
+                        help="--mesh: the camera of --images, as `python3 -m fcr solve --camera` takes it: 'auto' "
+                             "(the Cornell box camera for Data/cornell_box.vtp, else 'fit'), 'fit' (the whole mesh "
+                             "from the front, a little above and to the right), 'cornell', or "
+                             "x,y,z,dx,dy,dz,upx,upy,upz,angle: eye, viewing direction, up, vertical view angle")
     parser.add_argument("--methods", default=",".join(KNOBS), help="comma-separated, of " + ", ".join(KNOBS))
     parser.add_argument("--epsilons", help="FaceCluster's Epsilon sweep (default: the scene's)")
     parser.add_argument("--volume-epsilons", help="VolumeCluster's Epsilon sweep (default: the scene's)")
@@ -329,13 +439,24 @@ def main():
     parser.add_argument("--museum-faces", type=int, default=10000, help="museum: about how many faces")
     parser.add_argument("--images", action="store_true",
                         help="also the RMSE and PSNR of each result's picture (needs an X server)")
-    parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
+    parser.add_argument("--out", help="where the CSVs and charts go (default Documentation/; with --mesh the "
+                                      "current directory)")
     parser.add_argument("--cache", default="error-against-time-cache", help="where the references are kept")
     parser.add_argument("--redraw", action="store_true",
                         help="only draw the charts and print the tables again from --out's CSVs")
     args = parser.parse_args()
     args.scenes = [s for s in args.scenes.split(",") if s]
     args.methods = [m for m in args.methods.split(",") if m]
+    args.own_scene = None
+    args.out = args.out or (os.getcwd() if args.mesh else os.path.join(SOURCE, "Documentation"))
+    if args.mesh:
+        try:
+            name, scene_data = own_scene(args)
+        except SceneError as error:
+            print(f"error: {error}")
+            return 1
+        SWEEPS[name] = Sweep(lambda: scene_data, **OWN_SCENE_SWEEP)
+        args.scenes, args.own_scene = [name], name
     unknown = [s for s in args.scenes if s not in SWEEPS] + [m for m in args.methods if m not in KNOBS]
     if unknown:
         print(f"error: unknown scenes or methods: {', '.join(unknown)}")
@@ -350,7 +471,12 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     failed = 0
     for scene in args.scenes:
-        rows, measured = measure_scene(scene, args)
+        try:
+            rows, measured = measure_scene(scene, args)
+        except SceneError as error:
+            print(f"error: {scene}: {error}" if not str(error).startswith(scene) else f"error: {error}")
+            failed += 1
+            continue
         if not rows:
             continue
         with open(csv_path(args.out, scene), "w", newline="") as f:

@@ -69,8 +69,9 @@ def _hierarchy(args):
     return 0
 
 
-def _missing_materials(mesh, args):
-    """The sentence saying which material arrays the mesh lacks and how to add them, or None."""
+def missing_materials(mesh, args):
+    """The sentence saying which material arrays the mesh lacks and how to add them, or None
+    (`args`: the mesh file name `mesh` and the array names `reflectance` and `emission`)."""
     cells = mesh.GetCellData()
     lacks = [name for name in (args.reflectance, args.emission) if cells.GetArray(name) is None]
     if not lacks:
@@ -131,7 +132,7 @@ def _solve(args):
         return 1
     for note in notes:
         print(f"materials: {note}")
-    problem = _missing_materials(mesh, args)
+    problem = missing_materials(mesh, args)
     if problem:
         print(f"error: {problem}", file=sys.stderr)
         return 1
@@ -228,8 +229,8 @@ def _points(args, solver):
     return to_points.GetOutput()
 
 
-def _camera_option(text):
-    """--camera: 'auto', 'fit', 'cornell' or ten numbers."""
+def camera_option(text):
+    """--camera: 'auto', 'fit', 'cornell' or ten numbers (see chosen_camera)."""
     if text in ("auto", "fit", "cornell"):
         return text
     from . import rendering
@@ -250,7 +251,7 @@ def _positive_number(text):
     return value
 
 
-def _reflectance(text):
+def reflectance_option(text):
     try:
         value = float(text)
     except ValueError:
@@ -260,13 +261,19 @@ def _reflectance(text):
     return value
 
 
+def chosen_camera(option, mesh):
+    """The rendering.Camera a --camera option (camera_option) means for `mesh`: None to fit it."""
+    from . import rendering
+
+    if option == "auto":
+        return rendering.default_camera(mesh)
+    return {"fit": None, "cornell": rendering.CORNELL_BOX_CAMERA}.get(option, option)
+
+
 def _solve_pictures(args, output, elements, points=None):
     from . import rendering
 
-    if args.camera == "auto":
-        camera = rendering.default_camera(output)
-    else:
-        camera = {"fit": None, "cornell": rendering.CORNELL_BOX_CAMERA}.get(args.camera, args.camera)
+    camera = chosen_camera(args.camera, output)
     seen = ("the published Cornell box camera" if camera == rendering.CORNELL_BOX_CAMERA
             else "a camera fitting the mesh" if camera is None else "the given camera")
     if args.png and points is not None:
@@ -354,7 +361,7 @@ def build_parser():
     solve.add_argument("--elements-png", metavar="PNG",
                        help="also render the transport elements to this PNG: neighbouring elements in different "
                             "colours, their outlines in thin lines, to see where the solver refined")
-    solve.add_argument("--camera", type=_camera_option, default="auto",
+    solve.add_argument("--camera", type=camera_option, default="auto",
                        help="camera of the pictures: 'auto' (default) is the published Cornell box camera when the "
                             "mesh is Data/cornell_box.vtp (recognised by its field array QuadNames, which a solved "
                             "copy keeps) and 'fit' otherwise; 'fit' shows the whole mesh from the front, a little "
@@ -369,7 +376,7 @@ def build_parser():
                        help="cell array of reflectance, each channel in [0, 1) (default Reflectance)")
     solve.add_argument("--emission", default="Emission",
                        help="cell array of emission, W per unit area (default Emission)")
-    solve.add_argument("--default-reflectance", type=_reflectance, metavar="R",
+    solve.add_argument("--default-reflectance", type=reflectance_option, metavar="R",
                        help="grey reflectance in [0, 1) for faces the file gives none (no reflectance array, "
                             "colour or .mtl Kd)")
     solver_defaults = vtkVectorRadiositySolve()
