@@ -259,6 +259,14 @@ add_test(NAME Benchmark.CostAgainstPolygonsSmoke
     --out "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke")
 set_tests_properties(Benchmark.CostAgainstPolygonsSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "error: ;Traceback" FIXTURES_SETUP fcr_cost_meshes)
+# The same on a scene of the user's own (--mesh): the furnace sphere decimated to two small sizes.
+add_test(NAME Benchmark.CostAgainstPolygonsOwnMeshSmoke
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/cost_against_polygons.py"
+    --mesh "${CMAKE_SOURCE_DIR}/Data/furnace_sphere.vtp" --sizes 2500,800 --epsilon 1e-3
+    --progressive-tolerance 0.5 --runs 1 --limit 120 --require-all
+    --out "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsOwnMesh" --cache "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsOwnMesh")
+set_tests_properties(Benchmark.CostAgainstPolygonsOwnMeshSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
+  FAIL_REGULAR_EXPRESSION "error: ;Traceback")
 
 # What CacheSetup saves on a second solve (run by hand, see Documentation/cost-against-polygons.md),
 # and its smoke run on the smallest mesh the run above made.

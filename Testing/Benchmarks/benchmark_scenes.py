@@ -8,9 +8,12 @@ run (same properties, same mesh bit for bit):
   box's planes). At the default 2: 58,784 bunny faces + 37,880 box faces = 96,664 triangles.
 - ``museum``: vtkRadiositySceneSource's museum at about ``faces`` triangles.
 
-Each comes with the camera its pictures are taken from.
+Each comes with the camera its pictures are taken from. ``own_scene`` reads a scene of the user's
+own (the benchmarks' --mesh).
 """
+import hashlib
 import os
+import re
 from typing import NamedTuple
 
 from vtkmodules.vtkCommonCore import vtkFloatArray
@@ -19,7 +22,7 @@ from vtkmodules.vtkFiltersCore import vtkAppendPolyData
 from vtkmodules.vtkFiltersGeneral import vtkTransformPolyDataFilter
 from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter, vtkLoopSubdivisionFilter
 
-from fcr import files, rendering, scenes
+from fcr import cli, files, materials, rendering, scenes
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -101,3 +104,74 @@ def museum(faces=10000):
     source.Update()
     mesh = source.GetOutput()
     return Scene(mesh, MUSEUM_CAMERA, f"museum, {mesh.GetNumberOfCells():,} faces")
+
+
+class SceneError(Exception):
+    """A scene the benchmark cannot chart (a --mesh it cannot read, or one a filter refused),
+    with what to do about it."""
+
+
+def _named_like(array, name):
+    copy = array.NewInstance()
+    copy.ShallowCopy(array)
+    copy.SetName(name)
+    return copy
+
+
+def add_material_options(parser):
+    """The options by which own_scene finds a --mesh's materials, as `python3 -m fcr solve` has them."""
+    parser.add_argument("--reflectance", default="Reflectance",
+                        help="--mesh: the cell array of per-face reflectance (default Reflectance)")
+    parser.add_argument("--emission", default="Emission",
+                        help="--mesh: the cell array of per-face emission, W per unit area (default Emission)")
+    parser.add_argument("--default-reflectance", type=cli.reflectance_option, metavar="R",
+                        help="--mesh: the grey reflectance of faces the file gives none")
+
+
+def own_scene(args, taken=()):
+    """The user's --mesh (``args``: ``mesh``, ``reflectance``, ``emission``,
+    ``default_reflectance``, ``camera`` as `python3 -m fcr solve` takes them) as a Scene, its
+    materials under the names every method and the reference read (Reflectance, Emission), and
+    its name for the output files: the file's stem, or ``own_STEM`` where that is in ``taken``."""
+    try:
+        mesh = files.read_mesh(args.mesh)
+        notes = materials.add_materials(mesh, args.mesh, args.reflectance, args.emission, args.default_reflectance)
+    except (files.MeshFileError, materials.MaterialError) as error:
+        raise SceneError(str(error)) from None
+    for note in notes:
+        print(f"materials: {note}")
+    problem = cli.missing_materials(mesh, args)
+    if problem:
+        raise SceneError(problem.replace("Or try a ready-made scene: python3 -m fcr scene --help",
+                                            "Or chart a ready-made scene: --scenes"))
+    cells = mesh.GetCellData()
+    for name, default in ((args.reflectance, "Reflectance"), (args.emission, "Emission")):
+        if name != default:
+            cells.RemoveArray(default)
+            cells.AddArray(_named_like(cells.GetArray(name), default))
+    if mesh.GetNumberOfCells() == 0:
+        raise SceneError(f"{args.mesh} holds no faces")
+    emission = cells.GetArray("Emission")
+    if emission.GetRange(-1)[1] <= 0.0:
+        raise SceneError(f"{args.mesh}: no face emits (its '{args.emission}' array is 0 everywhere), so there is "
+                            f"no light to compare the methods on; give the lights an emission (W per unit area)")
+    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(args.mesh))[0]) or "mesh"
+    name = stem if stem not in taken else "own_" + stem
+    description = f"{os.path.basename(args.mesh)}, {mesh.GetNumberOfCells():,} faces"
+    return name, Scene(mesh, cli.chosen_camera(args.camera, mesh), description)
+
+
+def mesh_fingerprint(mesh):
+    """A short hash of the mesh's points, faces and materials: the cache key of a --mesh's
+    reference (two files of one name and face count must not share a reference)."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+
+    digest = hashlib.sha1()
+    digest.update(vtk_to_numpy(mesh.GetPoints().GetData()).tobytes())
+    polys = mesh.GetPolys()
+    for array in (polys.GetOffsetsArray(), polys.GetConnectivityArray()):
+        digest.update(vtk_to_numpy(array).astype(numpy.int64).tobytes())
+    for name in ("Reflectance", "Emission"):
+        digest.update(vtk_to_numpy(mesh.GetCellData().GetArray(name)).astype(numpy.float64).tobytes())
+    return digest.hexdigest()[:12]

@@ -22,6 +22,14 @@ sizes not run now. A method over the limit at one size is not run at larger size
 cost-against-polygons.csv to --out and cost_against_polygons.png to --out/images, and prints the
 growth of each method's solve time between sizes (Documentation/cost-against-polygons.md quotes a
 run). PYTHONPATH=build/python; matplotlib (python3-matplotlib) draws the chart.
+
+--mesh does the same for a scene of your own in place of the museum: any mesh file `python3 -m fcr
+solve` reads, its materials as that command takes them (--reflectance, --emission,
+--default-reflectance), triangulated, at its own size and decimated to each smaller size of
+--sizes (default: 1/3, 1/10, 1/30 and 1/100 of it, none under 1,000). Named after the file
+(MY_SCENE: cost-against-polygons-MY_SCENE.csv, images/cost_against_polygons_MY_SCENE.png), written
+to --out, by default the current directory; the growth is printed between its smallest and largest
+size unless --growth says otherwise.
 """
 import argparse
 import csv
@@ -37,6 +45,7 @@ from fcr import files, vtkFaceClusterHierarchy, vtkVectorRadiositySolve
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(SOURCE, "Testing", "Python"))
 from meshes import cell_areas  # noqa: E402 (the tests' helper)
+import benchmark_scenes  # noqa: E402 (next to this script)
 # The methods in the order they are run and drawn; a method the build lacks is skipped.
 METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
 STATISTICS = ("Elements", "LeafElements", "Links", "RaysCast", "Shots", "Converged", "UnshotFraction",
@@ -91,7 +100,7 @@ def emitted_power(mesh):
     """Sum over faces of area x emission (mean of the channels), W."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
 
-    emission = vtk_to_numpy(mesh.GetCellData().GetArray("Emission"))
+    emission = vtk_to_numpy(mesh.GetCellData().GetArray("Emission")).reshape(mesh.GetNumberOfCells(), -1)
     return float((cell_areas(mesh) * emission.mean(axis=1)).sum())
 
 
@@ -175,11 +184,41 @@ def museum_meshes(sizes, largest, cache):
         files.write_mesh(original, original_path)
         print(f"museum: {original.GetNumberOfCells():,} triangles in {time.monotonic() - start:.1f} s "
               f"-> {original_path}", flush=True)
+    return decimated_meshes("museum", original, original_path, sizes, largest, cache)
+
+
+def triangulated(mesh):
+    """The mesh's polygons as triangles (each with its polygon's cell arrays): the decimation
+    takes triangles only."""
+    from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+
+    triangles = vtkTriangleFilter()
+    triangles.SetInputData(mesh)
+    triangles.PassLinesOff()
+    triangles.PassVertsOff()
+    triangles.Update()
+    return triangles.GetOutput()
+
+
+def own_meshes(name, original, sizes, cache):
+    """As museum_meshes for a --mesh (benchmark_scenes.own_scene, triangulated): kept in the cache
+    under its name and a hash of its contents, and decimated from there."""
+    os.makedirs(cache, exist_ok=True)
+    prefix = f"{name}_{benchmark_scenes.mesh_fingerprint(original)}"
+    original_path = os.path.join(cache, f"{prefix}.vtp")
+    if not os.path.isfile(original_path):
+        files.write_mesh(original, original_path)
+    return decimated_meshes(prefix, original, original_path, sizes, original.GetNumberOfCells(), cache, label=name)
+
+
+def decimated_meshes(prefix, original, original_path, sizes, largest, cache, label="museum"):
+    """Path, triangles and emitted power ratio of `original` (at `largest` and above) and of its
+    decimation to each smaller size (cached as PREFIX_LARGEST_to_SIZE.vtp, made when missing)."""
     power = emitted_power(original)
     meshes = {}
     larger = original  # each size is decimated from the next larger one: far fewer collapses in all
     for size in sorted(sizes, reverse=True):
-        path = original_path if size >= largest else os.path.join(cache, f"museum_{largest}_to_{size}.vtp")
+        path = original_path if size >= largest else os.path.join(cache, f"{prefix}_{largest}_to_{size}.vtp")
         note = "the original"
         if size < largest and not os.path.isfile(path):
             start = time.monotonic()
@@ -191,7 +230,7 @@ def museum_meshes(sizes, largest, cache):
         mesh = original if path == original_path else files.read_mesh(path)
         larger = mesh
         ratio = emitted_power(mesh) / power if power > 0.0 else float("nan")
-        print(f"museum at {size:,}: {mesh.GetNumberOfCells():,} triangles ({note}); emitted power "
+        print(f"{label} at {size:,}: {mesh.GetNumberOfCells():,} triangles ({note}); emitted power "
               f"{emitted_power(mesh):.4g} W, {ratio:.4f} of the original's {power:.4g} W", flush=True)
         meshes[size] = dict(path=path, triangles=mesh.GetNumberOfCells(), power_ratio=ratio)
     return meshes
@@ -306,7 +345,7 @@ def recorded(method_name, method, mesh_path, settings, args):
 
 # --- The chart and the table ----------------------------------------------------------------
 
-def chart(rows, path, title, limit):
+def chart(rows, path, title, limit, layout="museum"):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -358,7 +397,7 @@ def chart(rows, path, title, limit):
     for axis in axes:
         axis.set_xscale("log")
         axis.set_yscale("log")
-        axis.set_xlabel("triangles (museum, quadric decimation of the largest)")
+        axis.set_xlabel(f"triangles ({layout}, quadric decimation of the largest)")
         axis.set_xticks(sorted({r["triangles"] for r in rows}))
         axis.set_xticklabels([f"{t / 1e6:.2g}M" if t >= 1e6 else f"{t / 1e3:.0f}k"
                               for t in sorted({r["triangles"] for r in rows})])
@@ -418,10 +457,14 @@ def read_rows(path):
                 for row in csv.DictReader(f)]
 
 
-def report(rows, out, limit, smallest_growth, largest_growth):
-    picture = os.path.join(out, "images", "cost_against_polygons.png")
-    chart(rows, picture, "Museum, one layout reduced by quadric decimation: solve cost against triangle count",
-          limit)
+def report(rows, out, limit, smallest_growth, largest_growth, scene="museum"):
+    if scene == "museum":
+        picture = os.path.join(out, "images", "cost_against_polygons.png")
+        title = "Museum, one layout reduced by quadric decimation: solve cost against triangle count"
+    else:
+        picture = os.path.join(out, "images", f"cost_against_polygons_{scene}.png")
+        title = f"{scene}, reduced by quadric decimation: solve cost against triangle count"
+    chart(rows, picture, title, limit, layout=scene)
     print(growth_table(rows))
     print(growth(rows, smallest_growth, largest_growth))
     return picture
@@ -430,8 +473,11 @@ def report(rows, out, limit, smallest_growth, largest_growth):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--largest", type=int, default=1_000_000, help="triangles of the museum as made")
-    parser.add_argument("--sizes", default="1000000,300000,100000,30000,10000",
-                        help="triangle counts (the largest is the museum as made, the rest decimated)")
+    parser.add_argument("--sizes", help="triangle counts (the largest is the museum as made, the rest decimated; "
+                                        "default 1000000,300000,100000,30000,10000, with --mesh see above)")
+    parser.add_argument("--mesh", help="a scene of your own in place of the museum (any mesh file `python3 -m fcr "
+                                       "solve` reads, with reflectance and emission); see the description above")
+    benchmark_scenes.add_material_options(parser)
     parser.add_argument("--methods", default=",".join(METHOD_NAMES), help="methods to run")
     parser.add_argument("--epsilon", type=float, default=1e-4, help="FaceCluster's and VolumeCluster's Epsilon")
     parser.add_argument("--progressive-tolerance", type=float, default=0.1,
@@ -441,8 +487,10 @@ def main():
                         help="solves whose first run takes longer are run once")
     parser.add_argument("--limit", type=float, default=600.0, help="seconds a child may take")
     parser.add_argument("--threads", type=int, default=0)
-    parser.add_argument("--growth", default="100000,1000000", help="the two sizes whose time ratio is printed")
-    parser.add_argument("--out", default=os.path.join(SOURCE, "Documentation"))
+    parser.add_argument("--growth", help="the two sizes whose time ratio is printed (default 100000,1000000; with "
+                                         "--mesh its smallest and largest)")
+    parser.add_argument("--out", help="where the CSV and chart go (default Documentation/; with --mesh the current "
+                                      "directory)")
     parser.add_argument("--cache", default="cost-against-polygons-cache", help="where the meshes are kept")
     parser.add_argument("--reuse", default="",
                         help="methods whose measurements kept in --cache are reused (e.g. Progressive)")
@@ -456,7 +504,6 @@ def main():
     parser.add_argument("--child-hierarchy", nargs=2, help=argparse.SUPPRESS)
     parser.add_argument("--child-solve", nargs=3, help=argparse.SUPPRESS)
     args = parser.parse_args()
-    small, large = numbers(args.growth, int)
     if args.child_hierarchy:
         print(json.dumps(child_hierarchy(*args.child_hierarchy)))
         return 0
@@ -464,13 +511,28 @@ def main():
         mesh_path, method, settings = args.child_solve
         print(json.dumps(child_solve(mesh_path, int(method), json.loads(settings))))
         return 0
-    table = os.path.join(args.out, "cost-against-polygons.csv")
+    args.out = args.out or (os.getcwd() if args.mesh else os.path.join(SOURCE, "Documentation"))
+    scene, own = "museum", None
+    if args.mesh:
+        args.camera = "auto"  # own_scene's pictures' camera, unused here
+        try:
+            scene, own = benchmark_scenes.own_scene(args, taken=("museum",))
+        except benchmark_scenes.SceneError as error:
+            print(f"error: {error}")
+            return 1
+        own = own._replace(mesh=triangulated(own.mesh))
+        args.largest = own.mesh.GetNumberOfCells()
+    table = os.path.join(args.out, "cost-against-polygons.csv" if own is None else f"cost-against-polygons-{scene}.csv")
+    default_sizes = ([args.largest] + [args.largest // d for d in (3, 10, 30, 100) if args.largest // d >= 1000]
+                     if own is not None else [1000000, 300000, 100000, 30000, 10000])
+    sizes = sorted(numbers(args.sizes, int)) if args.sizes else sorted(default_sizes)
+    small, large = numbers(args.growth, int) if args.growth else ((sizes[0], sizes[-1]) if own is not None
+                                                                  else (100000, 1000000))
     if args.redraw:
-        report(read_rows(table), args.out, args.limit, small, large)
+        report(read_rows(table), args.out, args.limit, small, large, scene)
         return 0
 
-    sizes = sorted(numbers(args.sizes, int))
-    if sizes[-1] > args.largest:
+    if own is None and sizes[-1] > args.largest:
         print(f"error: size {sizes[-1]:,} is above --largest {args.largest:,}")
         return 1
     available = available_methods()
@@ -480,7 +542,15 @@ def main():
         print(f"error: unknown methods {', '.join(unknown)}; the methods are {', '.join(METHOD_NAMES)}")
         return 1
     methods = {m: v for m, v in available.items() if m in wanted}
-    meshes = museum_meshes(sizes, args.largest, args.cache)
+    if own is None:
+        meshes = museum_meshes(sizes, args.largest, args.cache)
+    else:
+        above = [size for size in sizes if size > args.largest]
+        if above:
+            print(f"error: {args.mesh} has {args.largest:,} triangles; sizes {', '.join(f'{s:,}' for s in above)} "
+                  f"are above it (decimation only makes meshes smaller)")
+            return 1
+        meshes = own_meshes(scene, own.mesh, sizes, args.cache)
     if args.meshes_only:
         return 0
     settings = dict(epsilon=args.epsilon, progressive_tolerance=args.progressive_tolerance, threads=args.threads)
@@ -492,7 +562,7 @@ def main():
         mesh = meshes[size]
         hierarchy_path, hierarchy = None, None
         for method_name, method in methods.items():
-            row = dict(scene="museum", size=size, triangles=mesh["triangles"], power_ratio=mesh["power_ratio"],
+            row = dict(scene=scene, size=size, triangles=mesh["triangles"], power_ratio=mesh["power_ratio"],
                        method=method_name, setting=knobs[method_name], status="ok")
             if method_name in stopped:
                 row["status"] = "not run"
@@ -551,7 +621,7 @@ def main():
         writer = csv.DictWriter(f, fieldnames=fields)
         writer.writeheader()
         writer.writerows(rows)
-    picture = report(rows, args.out, args.limit, small, large)
+    picture = report(rows, args.out, args.limit, small, large, scene)
     print(f"-> {table}, {picture}")
 
     # A failed solve is an error; with --require-all (the smoke run) so is any size and method

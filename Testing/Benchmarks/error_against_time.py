@@ -28,9 +28,7 @@ where (never into Documentation/ by default).
 """
 import argparse
 import csv
-import hashlib
 import os
-import re
 import statistics
 import sys
 import time
@@ -38,7 +36,7 @@ import time
 from typing import NamedTuple
 
 import benchmark_scenes
-from fcr import cli, files, materials, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference
+from fcr import cli, files, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference
 from fcr.messages import MessageCollector
 from fcr import vtkVectorRadiositySolve
 
@@ -92,65 +90,6 @@ OWN_SCENE_SWEEP = dict(values={"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-
                        maximum_shots=6000)
 
 
-class SceneError(Exception):
-    """A scene the benchmark cannot chart (a --mesh it cannot read, or one a filter refused),
-    with what to do about it."""
-
-
-def _named_like(array, name):
-    copy = array.NewInstance()
-    copy.ShallowCopy(array)
-    copy.SetName(name)
-    return copy
-
-
-def own_scene(args):
-    """The user's --mesh as a benchmark_scenes.Scene, its materials under the names every method
-    and the reference read (Reflectance, Emission), and its name for the output files."""
-    try:
-        mesh = files.read_mesh(args.mesh)
-        notes = materials.add_materials(mesh, args.mesh, args.reflectance, args.emission, args.default_reflectance)
-    except (files.MeshFileError, materials.MaterialError) as error:
-        raise SceneError(str(error)) from None
-    for note in notes:
-        print(f"materials: {note}")
-    problem = cli.missing_materials(mesh, args)
-    if problem:
-        raise SceneError(problem.replace("Or try a ready-made scene: python3 -m fcr scene --help",
-                                            "Or chart a ready-made scene: --scenes"))
-    cells = mesh.GetCellData()
-    for name, default in ((args.reflectance, "Reflectance"), (args.emission, "Emission")):
-        if name != default:
-            cells.RemoveArray(default)
-            cells.AddArray(_named_like(cells.GetArray(name), default))
-    if mesh.GetNumberOfCells() == 0:
-        raise SceneError(f"{args.mesh} holds no faces")
-    emission = cells.GetArray("Emission")
-    if emission.GetRange(-1)[1] <= 0.0:
-        raise SceneError(f"{args.mesh}: no face emits (its '{args.emission}' array is 0 everywhere), so there is "
-                            f"no light to compare the methods on; give the lights an emission (W per unit area)")
-    stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(args.mesh))[0]) or "mesh"
-    name = stem if stem not in SWEEPS else "own_" + stem
-    description = f"{os.path.basename(args.mesh)}, {mesh.GetNumberOfCells():,} faces"
-    return name, benchmark_scenes.Scene(mesh, cli.chosen_camera(args.camera, mesh), description)
-
-
-def mesh_fingerprint(mesh):
-    """A short hash of the mesh's points, faces and materials: the cache key of a --mesh's
-    reference (two files of one name and face count must not share a reference)."""
-    import numpy
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-
-    digest = hashlib.sha1()
-    digest.update(vtk_to_numpy(mesh.GetPoints().GetData()).tobytes())
-    polys = mesh.GetPolys()
-    for array in (polys.GetOffsetsArray(), polys.GetConnectivityArray()):
-        digest.update(vtk_to_numpy(array).astype(numpy.int64).tobytes())
-    for name in ("Reflectance", "Emission"):
-        digest.update(vtk_to_numpy(mesh.GetCellData().GetArray(name)).astype(numpy.float64).tobytes())
-    return digest.hexdigest()[:12]
-
-
 def numbers(text):
     return [float(v) for v in text.split(",") if v]
 
@@ -171,7 +110,7 @@ def cached_reference(scene, mesh, paths, seed, threads, cache, fingerprint=""):
     messages = MessageCollector(reference)
     reference.Update()
     if messages.errors:
-        raise SceneError(f"{scene}: vtkRadiosityReference refused it: {messages.errors[0]}")
+        raise benchmark_scenes.SceneError(f"{scene}: vtkRadiosityReference refused it: {messages.errors[0]}")
     print(f"reference: {paths} paths per face in {time.monotonic() - start:.1f} s -> {path}", flush=True)
     os.makedirs(cache, exist_ok=True)
     files.write_mesh(reference.GetOutput(), path)
@@ -202,7 +141,7 @@ def run(method, knob, value, hierarchy_output, threads, runs, single_above, maxi
         messages = MessageCollector(solver)
         solver.Update()
         if messages.errors:
-            raise SceneError(f"{method} refused it: {messages.errors[0]}")
+            raise benchmark_scenes.SceneError(f"{method} refused it: {messages.errors[0]}")
         seconds.append(time.monotonic() - start)
         cpu.append(time.process_time() - start_cpu)
     return statistics.median(seconds), statistics.median(cpu), len(seconds), solver.GetOutput()
@@ -348,7 +287,7 @@ def measure_scene(scene, args):
     mesh = scene_data.mesh
     paths = args.paths or sweep.paths
     print(f"{scene}: {scene_data.description}", flush=True)
-    fingerprint = mesh_fingerprint(mesh) if scene == args.own_scene else ""
+    fingerprint = benchmark_scenes.mesh_fingerprint(mesh) if scene == args.own_scene else ""
     reference = cached_reference(scene, mesh, paths, args.seed, args.threads, args.cache, fingerprint)
     regions = metrics.grid_regions(reference, sweep.grid)
     print(f"regions: {len(set(regions.tolist()))} ({sweep.grid}^3 grid x 6 directions, "
@@ -411,12 +350,7 @@ def main():
     parser.add_argument("--scenes", default="cornell_box", help=f"comma-separated, of {', '.join(SWEEPS)}")
     parser.add_argument("--mesh", help="chart this scene of your own instead (any mesh file `python3 -m fcr solve` "
                                        "reads, with reflectance and emission); see the description above")
-    parser.add_argument("--reflectance", default="Reflectance",
-                        help="--mesh: the cell array of per-face reflectance (default Reflectance)")
-    parser.add_argument("--emission", default="Emission",
-                        help="--mesh: the cell array of per-face emission, W per unit area (default Emission)")
-    parser.add_argument("--default-reflectance", type=cli.reflectance_option, metavar="R",
-                        help="--mesh: the grey reflectance of faces the file gives none")
+    benchmark_scenes.add_material_options(parser)
     parser.add_argument("--camera", type=cli.camera_option, default="auto",
                         help="--mesh: the camera of --images, as `python3 -m fcr solve --camera` takes it: 'auto' "
                              "(the Cornell box camera for Data/cornell_box.vtp, else 'fit'), 'fit' (the whole mesh "
@@ -451,8 +385,8 @@ def main():
     args.out = args.out or (os.getcwd() if args.mesh else os.path.join(SOURCE, "Documentation"))
     if args.mesh:
         try:
-            name, scene_data = own_scene(args)
-        except SceneError as error:
+            name, scene_data = benchmark_scenes.own_scene(args, taken=SWEEPS)
+        except benchmark_scenes.SceneError as error:
             print(f"error: {error}")
             return 1
         SWEEPS[name] = Sweep(lambda: scene_data, **OWN_SCENE_SWEEP)
@@ -473,7 +407,7 @@ def main():
     for scene in args.scenes:
         try:
             rows, measured = measure_scene(scene, args)
-        except SceneError as error:
+        except benchmark_scenes.SceneError as error:
             print(f"error: {scene}: {error}" if not str(error).startswith(scene) else f"error: {error}")
             failed += 1
             continue
