@@ -30,15 +30,23 @@ Vector3 Reflect(const Vector3& rho, const Vector3& h, const Vector3& e)
   return rho.cwiseProduct(h) + e;
 }
 
+/// Below this |S| / A a cluster counts as closed for CarriedRadiosity (as for its self link's
+/// direction in the gather).
+constexpr double ClosedNormalLength = 0.05;
+
 /// The radiosity an element's power vector carries (P = S B, so P^T S / |S|^2), or its scalar
-/// mean where S vanishes (a closed cluster); zero without area. What its links and its self link
-/// send, and what the reflection weights sample.
+/// mean where S nearly vanishes (a closed cluster, |S| < ClosedNormalLength A); zero without
+/// area. What its links and its self link send, and what the reflection weights sample. The
+/// weights of P^T S / |S|^2 over the children, S_i . S / |S|^2, reach A / |S|: a closed pebble
+/// whose S was rounding error (1e-17 of its area) carried 3e14 where its faces had 0.05, and
+/// its self link's closure then lit a pile of pebbles thousands of times brighter than its lamp.
 Vector3 CarriedRadiosity(const TransportElement& element)
 {
-  const double length2 = element.NormalSum.squaredNorm();
-  return length2 > 0.0     ? Vector3(element.Power.transpose() * element.NormalSum / length2)
-    : element.Area > 0.0   ? Vector3(element.ScalarPower / element.Area)
-                           : Vector3::Zero();
+  const double length = element.NormalSum.norm();
+  return length > 0.0 && length >= ClosedNormalLength * element.Area
+    ? Vector3(element.Power.transpose() * element.NormalSum / (length * length))
+    : element.Area > 0.0 ? Vector3(element.ScalarPower / element.Area)
+                         : Vector3::Zero();
 }
 
 /// Whether the source closure moves a link into receiver r: not one whose pairs were all

@@ -44,7 +44,7 @@ from fcr import files, vtkFaceClusterHierarchy, vtkVectorRadiositySolve
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 sys.path.insert(0, os.path.join(SOURCE, "Testing", "Python"))
-from meshes import cell_areas  # noqa: E402 (the tests' helper)
+from meshes import cell_areas, decimate  # noqa: E402 (the tests' helpers)
 import benchmark_scenes  # noqa: E402 (next to this script)
 # The methods in the order they are run and drawn; a method the build lacks is skipped.
 METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
@@ -102,69 +102,6 @@ def emitted_power(mesh):
 
     emission = vtk_to_numpy(mesh.GetCellData().GetArray("Emission")).reshape(mesh.GetNumberOfCells(), -1)
     return float((cell_areas(mesh) * emission.mean(axis=1)).sum())
-
-
-def face_normals(mesh):
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
-
-    normals = vtkPolyDataNormals()
-    normals.SetInputData(mesh)
-    normals.ComputePointNormalsOff()
-    normals.ComputeCellNormalsOn()
-    normals.ConsistencyOff()  # keep each face's own orientation: it decides which side emits
-    normals.AutoOrientNormalsOff()
-    normals.SplittingOff()
-    normals.Update()
-    return vtk_to_numpy(normals.GetOutput().GetCellData().GetNormals())
-
-
-def decimate(original, larger, target):
-    """`larger` (the original or a decimation of it) reduced to about `target` triangles by
-    vtkQuadricDecimation, every cell array taken from the `original` face nearest to each new
-    face's centroid."""
-    import numpy
-    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
-    from vtkmodules.vtkCommonDataModel import vtkPolyData, vtkStaticCellLocator
-    from vtkmodules.vtkFiltersCore import vtkQuadricDecimation
-    from vtkmodules.vtkFiltersCore import vtkCellCenters
-    from vtkmodules.vtkCommonCore import reference
-
-    decimation = vtkQuadricDecimation()
-    decimation.SetInputData(larger)
-    decimation.SetTargetReduction(1.0 - target / larger.GetNumberOfCells())
-    decimation.VolumePreservationOn()  # keeps thin parts (the lamps, the flagstone joints) in place
-    decimation.Update()
-    reduced = vtkPolyData()
-    reduced.ShallowCopy(decimation.GetOutput())
-    reduced.GetCellData().Initialize()
-    reduced.GetPointData().Initialize()
-
-    centres = vtkCellCenters()
-    centres.SetInputData(reduced)
-    centres.Update()
-    centroids = vtk_to_numpy(centres.GetOutput().GetPoints().GetData())
-    locator = vtkStaticCellLocator()
-    locator.SetDataSet(original)
-    locator.BuildLocator()
-    nearest = numpy.empty(len(centroids), dtype=numpy.int64)
-    closest, cell, sub, distance = [0.0, 0.0, 0.0], reference(0), reference(0), reference(0.0)
-    for i, c in enumerate(centroids):
-        locator.FindClosestPoint(c, closest, cell, sub, distance)
-        nearest[i] = cell.get()
-
-    source = original.GetCellData()
-    for a in range(source.GetNumberOfArrays()):
-        array = source.GetAbstractArray(a)
-        values = vtk_to_numpy(array)[nearest]
-        copy = numpy_to_vtk(numpy.ascontiguousarray(values), deep=1, array_type=array.GetDataType())
-        copy.SetName(array.GetName())
-        reduced.GetCellData().AddArray(copy)
-    reduced.GetFieldData().ShallowCopy(original.GetFieldData())  # PartNames
-
-    # Edge collapses may turn a face over; its emission and reflection would then face the wrong way.
-    flipped = int((numpy.einsum("ij,ij->i", face_normals(reduced), face_normals(original)[nearest]) < 0.0).sum())
-    return reduced, flipped
 
 
 def museum_meshes(sizes, largest, cache):

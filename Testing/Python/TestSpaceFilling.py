@@ -4,6 +4,7 @@ triangles in a closed room (meshes.tree_in_room). Face cluster radiosity may los
 advantage there, but must not be less accurate than hierarchical radiosity with volume
 clustering (Method VolumeCluster): both at the default Epsilon, against a Monte Carlo reference
 (vtkRadiosityReference, 256 paths per face, emitters left out)."""
+import os
 import unittest
 
 from fcr import metrics, vtkRadiosityReference, vtkVectorRadiositySolve
@@ -59,6 +60,36 @@ class SpaceFilling(unittest.TestCase):
 
     def test_tree(self):
         self.check("tree")
+
+    def test_closed_pebbles_carry_their_own_light(self):
+        """Data/pebbles_300.vtp decimated to 13,324 triangles (as cost_against_polygons.py --mesh
+        does): some pebbles' face clusters close so exactly that their normal sum was rounding
+        error (|S| = 1e-17 A), and the radiosity their power vector carried, P^T S / |S|^2, came to
+        3e14 where their faces had 0.05. Through the cluster's self link the closure lit the pile
+        thousands of times brighter than its lamp, and the refinement chased that light: 95,479
+        elements, 2.8M links, 12.8 s (2,233 at 3,997 triangles, 1,765 at 39,972). A cluster under
+        |S| = 0.05 A now carries its scalar mean: 2,709 elements. Checked: the element count, and
+        every face's radiosity within what the brightest lamp and reflectance allow, e / (1 - rho)."""
+        import numpy
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        from fcr import files
+
+        original = files.read_mesh(os.path.join(os.environ["FCR_SOURCE_DIR"], "Data", "pebbles_300.vtp"))
+        mesh, _ = meshes.decimate(original, original, 13324)
+        self.assertEqual(mesh.GetNumberOfCells(), 13322)  # as measured; another VTK may decimate otherwise
+        solver, messages = solve(with_hierarchy(mesh))
+        self.assertEqual(messages.errors, [])
+        output = solver.GetOutput()
+        elements = statistic(output, "Elements")
+        cells = output.GetCellData()
+        radiosity = vtk_to_numpy(cells.GetArray("Radiosity"))
+        emission = vtk_to_numpy(cells.GetArray("Emission"))
+        reflectance = vtk_to_numpy(cells.GetArray("Reflectance"))
+        brightest = emission.max() / (1.0 - reflectance.max())
+        print(f"decimated pebbles ({mesh.GetNumberOfCells()} faces): {elements} elements, "
+              f"{statistic(output, 'Links')} links, brightest face {radiosity.max():.4g} (bound {brightest:.4g})")
+        self.assertLess(elements, 10000)
+        self.assertLessEqual(float(numpy.max(radiosity)), brightest)
 
 
 if __name__ == "__main__":
