@@ -365,8 +365,11 @@ def main():
     parser.add_argument("--runs", type=int, default=3, help="timed runs per setting (the median counts)")
     parser.add_argument("--single-run-above", type=float, default=30.0,
                         help="settings whose first run takes longer are run once")
-    parser.add_argument("--time-limit", type=float, default=600.0,
-                        help="TimeLimit of FaceCluster and VolumeCluster runs, seconds (0: none)")
+    parser.add_argument("--time-limit", type=float, default=0.0,
+                        help="TimeLimit of FaceCluster and VolumeCluster runs, seconds (default 0: none). A limit "
+                             "is a budget, under which the solver refines in steps of falling Epsilon: it changes "
+                             "what is measured (bunny box, Epsilon 1e-4: 0.71 s and 21 iterations with 600 s, 0.61 s "
+                             "and 17 without)")
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--bunny-subdivisions", type=int, default=2,
                         help="bunny_box: Loop subdivisions of the bunny (the box gets one fewer)")
