@@ -130,7 +130,7 @@ def add_material_options(parser):
 
 def own_scene(args, taken=()):
     """The user's --mesh (``args``: ``mesh``, ``reflectance``, ``emission``,
-    ``default_reflectance``, ``camera`` as `python3 -m fcr solve` takes them) as a Scene, its
+    ``default_reflectance`` and, for pictures, ``camera`` as `python3 -m fcr solve` takes them) as a Scene, its
     materials under the names every method and the reference read (Reflectance, Emission), and
     its name for the output files: the file's stem, or ``own_STEM`` where that is in ``taken``."""
     try:
@@ -158,7 +158,7 @@ def own_scene(args, taken=()):
     stem = re.sub(r"[^A-Za-z0-9_.-]", "_", os.path.splitext(os.path.basename(args.mesh))[0]) or "mesh"
     name = stem if stem not in taken else "own_" + stem
     description = f"{os.path.basename(args.mesh)}, {mesh.GetNumberOfCells():,} faces"
-    return name, Scene(mesh, cli.chosen_camera(args.camera, mesh), description)
+    return name, Scene(mesh, cli.chosen_camera(getattr(args, "camera", "auto"), mesh), description)
 
 
 def mesh_fingerprint(mesh):

@@ -451,7 +451,6 @@ def main():
     args.out = args.out or (os.getcwd() if args.mesh else os.path.join(SOURCE, "Documentation"))
     scene, own = "museum", None
     if args.mesh:
-        args.camera = "auto"  # own_scene's pictures' camera, unused here
         try:
             scene, own = benchmark_scenes.own_scene(args, taken=("museum",))
         except benchmark_scenes.SceneError as error:
@@ -469,8 +468,9 @@ def main():
         report(read_rows(table), args.out, args.limit, small, large, scene)
         return 0
 
-    if own is None and sizes[-1] > args.largest:
-        print(f"error: size {sizes[-1]:,} is above --largest {args.largest:,}")
+    if sizes[-1] > args.largest:
+        largest = f"{args.mesh} has {args.largest:,} triangles" if own is not None else f"--largest is {args.largest:,}"
+        print(f"error: size {sizes[-1]:,} is above the largest: {largest} (decimation only makes meshes smaller)")
         return 1
     available = available_methods()
     wanted = [m for m in args.methods.split(",") if m]
@@ -482,11 +482,6 @@ def main():
     if own is None:
         meshes = museum_meshes(sizes, args.largest, args.cache)
     else:
-        above = [size for size in sizes if size > args.largest]
-        if above:
-            print(f"error: {args.mesh} has {args.largest:,} triangles; sizes {', '.join(f'{s:,}' for s in above)} "
-                  f"are above it (decimation only makes meshes smaller)")
-            return 1
         meshes = own_meshes(scene, own.mesh, sizes, args.cache)
     if args.meshes_only:
         return 0

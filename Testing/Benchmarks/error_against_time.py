@@ -23,7 +23,7 @@ scene's targets (Documentation/methods.md quotes runs). PYTHONPATH=build/python;
 materials as that command takes them (cell arrays --reflectance and --emission, an .obj's .mtl, or
 --default-reflectance), named after the file (MY_SCENE: error-against-time-MY_SCENE.csv), measured
 with the sweeps of OWN_SCENE_SWEEP unless --epsilons and the like say otherwise, its pictures from
-a camera fitted to its bounds; its CSV and chart go to the current directory unless --out says
+--camera (by default one fitted to its bounds); its CSV and chart go to the current directory unless --out says
 where (never into Documentation/ by default).
 """
 import argparse
@@ -36,9 +36,8 @@ import time
 from typing import NamedTuple
 
 import benchmark_scenes
-from fcr import cli, files, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference
+from fcr import cli, files, metrics, vtkFaceClusterHierarchy, vtkRadiosityReference, vtkVectorRadiositySolve
 from fcr.messages import MessageCollector
-from fcr import vtkVectorRadiositySolve
 
 SOURCE = benchmark_scenes.SOURCE
 # The methods and their accuracy knob, in the charts' order; a method the build lacks is skipped.
@@ -110,7 +109,7 @@ def cached_reference(scene, mesh, paths, seed, threads, cache, fingerprint=""):
     messages = MessageCollector(reference)
     reference.Update()
     if messages.errors:
-        raise benchmark_scenes.SceneError(f"{scene}: vtkRadiosityReference refused it: {messages.errors[0]}")
+        raise benchmark_scenes.SceneError(f"vtkRadiosityReference refused it: {messages.errors[0]}")
     print(f"reference: {paths} paths per face in {time.monotonic() - start:.1f} s -> {path}", flush=True)
     os.makedirs(cache, exist_ok=True)
     files.write_mesh(reference.GetOutput(), path)
@@ -411,7 +410,7 @@ def main():
         try:
             rows, measured = measure_scene(scene, args)
         except benchmark_scenes.SceneError as error:
-            print(f"error: {scene}: {error}" if not str(error).startswith(scene) else f"error: {error}")
+            print(f"error: {scene}: {error}")
             failed += 1
             continue
         if not rows:
