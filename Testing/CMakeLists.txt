@@ -272,6 +272,6 @@ set_tests_properties(Benchmark.CostAgainstPolygonsOwnMeshSmoke PROPERTIES TIMEOU
 # and its smoke run on the smallest mesh the run above made.
 add_test(NAME Benchmark.SolveAgainSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/solve_again.py" --rounds 1 --first 1e-2 --second 3e-2
-    "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke/museum_4000_to_1000_hierarchy.vtp")
+    "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke/museum_4000_to_1000_via_2000_hierarchy.vtp")
 set_tests_properties(Benchmark.SolveAgainSmoke PROPERTIES TIMEOUT 120 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "Traceback" FIXTURES_REQUIRED fcr_cost_meshes)

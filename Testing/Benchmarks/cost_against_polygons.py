@@ -150,12 +150,16 @@ def own_meshes(name, original, sizes, cache):
 
 def decimated_meshes(prefix, original, original_path, sizes, largest, cache, label="museum"):
     """Path, triangles and emitted power ratio of `original` (at `largest` and above) and of its
-    decimation to each smaller size (cached as PREFIX_LARGEST_to_SIZE.vtp, made when missing)."""
+    decimation to each smaller size (cached as PREFIX_LARGEST_to_SIZE.vtp, or
+    PREFIX_LARGEST_to_SIZE_via_LARGER.vtp when decimated from the next larger size LARGER; made
+    when missing)."""
     power = emitted_power(original)
     meshes = {}
-    larger = original  # each size is decimated from the next larger one: far fewer collapses in all
+    larger, larger_size = original, largest  # each size is decimated from the next larger one: far fewer collapses
     for size in sorted(sizes, reverse=True):
-        path = original_path if size >= largest else os.path.join(cache, f"{prefix}_{largest}_to_{size}.vtp")
+        # The chain is in the name: the same size decimated from another one is another mesh.
+        via = "" if larger_size >= largest else f"_via_{larger_size}"
+        path = original_path if size >= largest else os.path.join(cache, f"{prefix}_{largest}_to_{size}{via}.vtp")
         note = "the original"
         if size < largest and not os.path.isfile(path):
             start = time.monotonic()
@@ -165,7 +169,7 @@ def decimated_meshes(prefix, original, original_path, sizes, largest, cache, lab
         elif size < largest:
             note = "cached"
         mesh = original if path == original_path else files.read_mesh(path)
-        larger = mesh
+        larger, larger_size = mesh, size
         ratio = emitted_power(mesh) / power if power > 0.0 else float("nan")
         print(f"{label} at {size:,}: {mesh.GetNumberOfCells():,} triangles ({note}); emitted power "
               f"{emitted_power(mesh):.4g} W, {ratio:.4f} of the original's {power:.4g} W", flush=True)
