@@ -169,7 +169,6 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
   const bool splitReceiver = elements.CanSplit(receiver), splitSource = elements.CanSplit(link.Source);
   if (error <= threshold || (!splitReceiver && !splitSource))
   {
-    elements[receiver].Links.push_back(link);
     return false;
   }
   // Split the larger element; where it may not be split, the other.
@@ -178,7 +177,6 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
   const int children = elements.ChildrenWhenOpen(opened);
   if (!this->WithinBudget(opened, children - 1))
   {
-    elements[receiver].Links.push_back(link);
     ++this->Stats.LinksOverError;
     return false;
   }
@@ -244,7 +242,8 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
 {
   TransportElements& elements = *this->Hierarchy;
   std::int64_t splits = 0;
-  std::vector<Pending> next;
+  std::vector<Pending>& next = this->NextLinks;
+  next.clear();
   const Index existing = elements.Count();
   this->Stats.LinksOverError = 0; // counted afresh: this pass decides the solution's links
   this->CommittedLinks = 0;
@@ -254,12 +253,23 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   }
   for (Index e = 0; e < existing; ++e)
   {
-    std::vector<TransportLink> links = std::move(elements[e].Links);
-    elements[e].Links.clear();
-    for (const TransportLink& link : links)
+    // The links kept stay in place, in their order (refinement only appends elements, which
+    // leaves this one where it is); each pass rebuilding every list had allocated them all anew.
+    std::vector<TransportLink>& links = elements[e].Links;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < links.size(); ++i)
     {
-      splits += this->Decide(e, link, next);
+      const TransportLink link = links[i];
+      if (this->Decide(e, link, next))
+      {
+        ++splits;
+      }
+      else
+      {
+        links[kept++] = link;
+      }
     }
+    links.resize(kept);
     if (elements[e].SelfLinkOpen)
     {
       splits += this->DecideSelf(e, next);
@@ -267,12 +277,13 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   }
   // Breadth first: estimate a whole generation of new links in parallel (samples and rays are
   // the cost), then decide them in order, so the result does not depend on the thread count.
-  std::vector<LinkEstimate> estimates;
-  std::vector<SelfLinkEstimate> selfLinks;
+  std::vector<LinkEstimate>& estimates = this->Estimates;
+  std::vector<SelfLinkEstimate>& selfLinks = this->SelfLinkEstimates;
+  std::vector<Pending>& current = this->CurrentLinks;
   while (!next.empty())
   {
-    std::vector<Pending> current;
     current.swap(next);
+    next.clear();
     const std::int64_t count = static_cast<std::int64_t>(current.size());
     estimates.assign(count, LinkEstimate());
     selfLinks.assign(count, SelfLinkEstimate());
@@ -309,7 +320,14 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
         this->Stats.RaysCast += estimates[i].Rays;
         if (!estimates[i].Empty)
         {
-          splits += this->Decide(p.Receiver, estimates[i].Link, next);
+          if (this->Decide(p.Receiver, estimates[i].Link, next))
+          {
+            ++splits;
+          }
+          else
+          {
+            elements[p.Receiver].Links.push_back(estimates[i].Link);
+          }
         }
         else
         {
@@ -991,28 +1009,56 @@ void RadiositySolver::PostProcess()
     radiosity[side]->resize(k); // every value is written below
     irradiance[side]->resize(k);
   }
-  auto irradianceAt = [&](const DirectionalIrradiance& total, const Vector3& normal) -> Vector3 {
-    if (scalar)
-    {
-      return total.Vectors[0].row(0).transpose().cast<double>();
-    }
-    return total.Received(normal);
-  };
 
-  // The leaves, each with the irradiance of its own links and all its ancestors'.
+  // The leaves, each with the irradiance of its own links and all its ancestors', kept compact:
+  // only the direction classes that hold light, in class order (so the sum below is the one
+  // DirectionalIrradiance::Received makes, to the bit). A whole DirectionalIrradiance
+  // per leaf was 1 KB of fresh memory each, and at a million faces their copying took a quarter
+  // of the post-processing (29 of 112 ms, 5,807 leaves).
   struct LitLeaf
   {
     Index Element;
-    DirectionalIrradiance Total;
+    std::int32_t First, Count; // its classes in `classes`
   };
   std::vector<LitLeaf> leaves, subFaceLeaves;
+  // First the leaves and how many classes each holds (a total's classes are those used along
+  // its path), so that the classes are written once into memory of the right size.
+  std::int32_t classCount = 0;
+  std::function<void(Index, std::uint32_t)> count = [&](Index e, std::uint32_t above) {
+    const TransportElement& element = elements[e];
+    const std::uint32_t used = above | element.Irradiance.Used;
+    if (element.IsLeaf())
+    {
+      const std::int32_t n = scalar ? 1 : __builtin_popcount(used); // scalar: row 0 of class 0
+      (element.Kind == ElementKind::SubFace ? subFaceLeaves : leaves).push_back({ e, classCount, n });
+      classCount += n;
+      return;
+    }
+    for (int i = 0; i < element.ChildCount; ++i)
+    {
+      count(element.FirstChild + i, used);
+    }
+  };
+  count(TransportElements::Root, 0);
+  std::vector<Eigen::Matrix3f> classes(static_cast<std::size_t>(classCount));
+  std::int32_t written = 0; // the leaves are met in the same order again
   std::function<void(Index, const DirectionalIrradiance&)> collect = [&](Index e, const DirectionalIrradiance& above) {
     DirectionalIrradiance total = above;
     total += elements[e].Irradiance;
     const TransportElement& element = elements[e];
     if (element.IsLeaf())
     {
-      (element.Kind == ElementKind::SubFace ? subFaceLeaves : leaves).push_back({ e, total });
+      if (scalar)
+      {
+        classes[written++] = total.Vectors[0];
+      }
+      else
+      {
+        for (std::uint32_t used = total.Used; used != 0; used &= used - 1)
+        {
+          classes[written++] = total.Vectors[__builtin_ctz(used)];
+        }
+      }
       return;
     }
     for (int i = 0; i < element.ChildCount; ++i)
@@ -1022,6 +1068,19 @@ void RadiositySolver::PostProcess()
   };
   collect(TransportElements::Root, DirectionalIrradiance());
   this->Stats.LeafElements = static_cast<std::int64_t>(leaves.size() + subFaceLeaves.size());
+  auto irradianceAt = [&](const LitLeaf& lit, const Vector3& normal) -> Vector3 {
+    const Eigen::Matrix3f* v = classes.data() + lit.First;
+    if (scalar)
+    {
+      return v[0].row(0).transpose().cast<double>();
+    }
+    Vector3 sum = Vector3::Zero();
+    for (std::int32_t c = 0; c < lit.Count; ++c)
+    {
+      sum += (v[c].cast<double>().transpose() * normal).cwiseMax(0.0);
+    }
+    return sum;
+  };
 
   // Clusters and faces: every input face below the leaf takes the leaf's irradiance vector
   // (paper section 3.4). Faces are visited in the mesh's order, not the leaves' (the solver's),
@@ -1057,8 +1116,7 @@ void RadiositySolver::PostProcess()
             h[f] = b[f] = Vector3::Zero(); // the sub-faces below add their shares
             continue;
           }
-          h[f] = (irradianceAt(leaves[i].Total, sign * elements.FaceNormal(f)) +
-            elements[leaves[i].Element].ClosureIrradiance)
+          h[f] = (irradianceAt(leaves[i], sign * elements.FaceNormal(f)) + elements[leaves[i].Element].ClosureIrradiance)
                    .cwiseMax(0.0);
           b[f] = Reflect(this->Materials.Reflectance[f], h[f], this->Materials.Emission[f]);
         }
@@ -1079,7 +1137,7 @@ void RadiositySolver::PostProcess()
       continue;
     }
     const double weight = leaf.Area / area;
-    const Vector3 h = (irradianceAt(lit.Total, leaf.Side * elements.FaceNormal(f)) + leaf.ClosureIrradiance).cwiseMax(0.0);
+    const Vector3 h = (irradianceAt(lit, leaf.Side * elements.FaceNormal(f)) + leaf.ClosureIrradiance).cwiseMax(0.0);
     const Vector3 b = Reflect(this->Materials.Reflectance[f], h, this->Materials.Emission[f]);
     (leaf.Side > 0 ? this->Irradiance : this->IrradianceBack)[f] += weight * h;
     (leaf.Side > 0 ? this->Radiosity : this->RadiosityBack)[f] += weight * b;

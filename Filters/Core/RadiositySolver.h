@@ -73,7 +73,8 @@ private:
   double SourceRadiosity(Index e) const;
   /// Re-examines every link against the current radiosities; returns how many were split.
   std::int64_t Refine(const Progress& progress);
-  /// Keeps, splits (adding the new pairs to `next`) or drops one estimated link.
+  /// Whether one link of the receiver's is split (the new pairs added to `next`); false: the
+  /// caller keeps it.
   bool Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next);
   bool DecideSelf(Index element, std::vector<Pending>& next);
   void OpenWithEstimate(Index e);
@@ -147,6 +148,11 @@ private:
   std::vector<SampleNode> SampleNodes;
   /// Per element, the sums over its own links for the closure (filled by every gather).
   std::vector<ClosureSums> BoundSums;
+  /// Refine's generations of new links and their estimates, kept from pass to pass so that
+  /// each pass reuses the memory of the last.
+  std::vector<Pending> NextLinks, CurrentLinks;
+  std::vector<LinkEstimate> Estimates;
+  std::vector<SelfLinkEstimate> SelfLinkEstimates;
   double Threshold = 0.0; ///< eps times the emitted power
   /// Links in the elements plus links waiting to be estimated (for the link budget).
   std::int64_t CommittedLinks = 0;
