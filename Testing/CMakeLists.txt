@@ -255,7 +255,7 @@ set_tests_properties(Benchmark.ErrorAgainstTimeOwnMeshWithoutMaterials PROPERTIE
 add_test(NAME Benchmark.CostAgainstPolygonsSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/cost_against_polygons.py"
     --largest 4000 --sizes 4000,2000,1000 --epsilon 1e-3 --progressive-tolerance 0.5 --runs 1 --limit 120
-    --growth 1000,4000 --require-all
+    --growth 1000,4000 --interleaved-rounds 1 --require-all
     --out "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/CostAgainstPolygonsSmoke")
 set_tests_properties(Benchmark.CostAgainstPolygonsSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "error: ;Traceback" FIXTURES_SETUP fcr_cost_meshes)

@@ -21,7 +21,10 @@ sizes not run now. A method over the limit at one size is not run at larger size
 --single-run-above seconds are repeated --runs times (the median counts). Writes
 cost-against-polygons.csv to --out and cost_against_polygons.png to --out/images, and prints the
 growth of each method's solve time between sizes (Documentation/cost-against-polygons.md quotes a
-run). PYTHONPATH=build/python; matplotlib (python3-matplotlib) draws the chart.
+run). --interleaved-rounds N then measures FaceCluster's growth between the two --growth sizes
+again, one solve at each size in turn N times, and prints the median of the rounds' ratios: the
+sizes are measured minutes apart above, and the machine drifts by several percent in that time.
+PYTHONPATH=build/python; matplotlib (python3-matplotlib) draws the chart.
 
 --mesh does the same for a scene of your own in place of the museum: any mesh file `python3 -m fcr
 solve` reads, its materials as that command takes them (--reflectance, --emission,
@@ -284,6 +287,41 @@ def recorded(method_name, method, mesh_path, settings, args):
     return answer, measured_at
 
 
+def interleaved_growth(method, meshes, small, large, settings, args):
+    """The growth of FaceCluster's solve phases from `small` to `large`, measured side by side:
+    --interleaved-rounds rounds of one child solve at each size in turn, so that the machine's
+    drift between measurements minutes apart (7% here) falls on both alike. Prints each round's
+    ratio and their median, and the same without the post-processing (the one phase that visits
+    every face: the hierarchical solution alone); returns the median (None when a solve failed)."""
+    paths = {}
+    for size in (small, large):
+        paths[size], hierarchy = hierarchy_of(meshes[size], args.limit, True)
+        if paths[size] is None:
+            print(f"error: no hierarchy at {size:,} for the interleaved growth: {hierarchy}")
+            return None
+    ratios, hierarchical, seconds = [], [], {small: [], large: []}
+    for round_ in range(args.interleaved_rounds):
+        answers = {}
+        for size in (small, large):
+            answers[size] = in_child(["--child-solve", paths[size], str(method), json.dumps(settings)], args.limit)
+            if not isinstance(answers[size], dict) or phase_sums(answers[size])["solve_seconds"] is None:
+                print(f"error: FaceCluster at {size:,} gave no solve phases in the interleaved growth: {answers[size]}")
+                return None
+            seconds[size].append(phase_sums(answers[size])["solve_seconds"])
+        ratios.append(seconds[large][-1] / seconds[small][-1])
+        without = {size: seconds[size][-1] - answers[size]["PostProcessSeconds"] for size in (small, large)}
+        hierarchical.append(without[large] / without[small])
+        print(f"FaceCluster interleaved round {round_ + 1}: solve phases {seconds[small][-1]:.3f} s at {small:,}, "
+              f"{seconds[large][-1]:.3f} s at {large:,}: {ratios[-1]:.3f}x; without the post-processing "
+              f"{without[small]:.3f} s and {without[large]:.3f} s: {hierarchical[-1]:.3f}x", flush=True)
+    growth = statistics.median(ratios)
+    print(f"FaceCluster: solve phases {statistics.median(seconds[small]):.3g} s -> "
+          f"{statistics.median(seconds[large]):.3g} s, interleaved over {len(ratios)} rounds: median growth "
+          f"{growth:.3f}x (rounds {min(ratios):.3f}x to {max(ratios):.3f}x); without the post-processing "
+          f"{statistics.median(hierarchical):.3f}x ({min(hierarchical):.3f}x to {max(hierarchical):.3f}x)", flush=True)
+    return growth
+
+
 # --- The chart and the table ----------------------------------------------------------------
 
 def chart(rows, path, title, limit, layout="museum"):
@@ -435,6 +473,9 @@ def main():
     parser.add_argument("--cache", default="cost-against-polygons-cache", help="where the meshes are kept")
     parser.add_argument("--reuse", default="",
                         help="methods whose measurements kept in --cache are reused (e.g. Progressive)")
+    parser.add_argument("--interleaved-rounds", type=int, default=0,
+                        help="after the chart, measure FaceCluster's growth between the --growth sizes again in this "
+                             "many rounds of one solve at each size in turn (peers side by side)")
     parser.add_argument("--keep-other-rows", action="store_true",
                         help="keep the rows of --out's CSV for the methods and sizes not run now (each says when it "
                              "was measured)")
@@ -559,6 +600,9 @@ def main():
         writer.writerows(rows)
     picture = report(rows, args.out, args.limit, small, large, scene)
     print(f"-> {table}, {picture}")
+    if args.interleaved_rounds > 0 and "FaceCluster" in methods and small in meshes and large in meshes:
+        if interleaved_growth(methods["FaceCluster"], meshes, small, large, settings, args) is None:
+            return 1
 
     # A failed solve is an error; with --require-all (the smoke run) so is any size and method
     # without a measurement with positive times, or a method missing from the build.
