@@ -369,6 +369,7 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->ConvergenceTolerance = defaults.ConvergenceTolerance;
   this->OccludedEpsilonFactor = defaults.OccludedEpsilonFactor;
   this->FormFactorClosure = defaults.FormFactorClosure;
+  this->SteppedRefinement = defaults.SteppedRefinement;
   this->TwoSided = defaults.TwoSided;
   this->TransferMode = static_cast<int>(defaults.Mode);
   this->NumberOfThreads = static_cast<int>(defaults.ThreadCount);
@@ -427,6 +428,7 @@ fcr::RadiositySettings vtkVectorRadiositySolve::Settings() const
   settings.ConvergenceTolerance = this->ConvergenceTolerance;
   settings.OccludedEpsilonFactor = this->OccludedEpsilonFactor;
   settings.FormFactorClosure = this->FormFactorClosure;
+  settings.SteppedRefinement = this->SteppedRefinement;
   settings.TwoSided = this->TwoSided;
   settings.Mode = this->TransferMode == SCALAR ? fcr::TransferMode::Scalar : fcr::TransferMode::Vector;
   settings.ThreadCount = static_cast<unsigned>(this->NumberOfThreads);
@@ -694,6 +696,7 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConvergenceTolerance: " << this->ConvergenceTolerance << "\n";
   os << indent << "OccludedEpsilonFactor: " << this->OccludedEpsilonFactor << "\n";
   os << indent << "FormFactorClosure: " << (this->FormFactorClosure ? "On" : "Off") << "\n";
+  os << indent << "SteppedRefinement: " << (this->SteppedRefinement ? "On" : "Off") << "\n";
   os << indent << "TwoSided: " << (this->TwoSided ? "On" : "Off") << "\n";
   os << indent << "TransferMode: " << this->GetTransferModeAsString() << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";

@@ -192,6 +192,22 @@ public:
 
   ///@{
   /**
+   * Stepped refinement (default off): Epsilon falls in passes from 1e-2 by a factor 4 down to
+   * Epsilon, each pass followed by a gather, so that the finer links are judged by the light the
+   * coarser ones moved. At about the same time per setting it was the more accurate solve on the
+   * bunny box (region L1 0.037 against 0.041 at Epsilon 1e-4), about as accurate on the museum,
+   * and less accurate on several analytic scenes (a ball in a uniform
+   * room, direct light under a coaxial disk; Documentation/methods.md). Off: refinement goes to
+   * Epsilon from the first pass. The budgets (MaximumElements, MaximumLinks, TimeLimit) step
+   * whatever this says.
+   */
+  vtkSetMacro(SteppedRefinement, bool);
+  vtkGetMacro(SteppedRefinement, bool);
+  vtkBooleanMacro(SteppedRefinement, bool);
+  ///@}
+
+  ///@{
+  /**
    * Form factor closure (default on): each leaf's form factors are brought to sum to 1 where
    * probe rays find it enclosed by surfaces that send light, never above 1 elsewhere, the change
    * shared among its links by their error bounds (Documentation/solver.md). Off only to measure
@@ -341,6 +357,7 @@ protected:
   double ConvergenceTolerance;
   double OccludedEpsilonFactor;
   bool FormFactorClosure;
+  bool SteppedRefinement;
   bool TwoSided;
   int TransferMode;
   int NumberOfThreads;

@@ -274,6 +274,16 @@
           finer elements than open transport.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SteppedRefinement" command="SetSteppedRefinement" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Stepped refinement: Epsilon falls in passes from 1e-2 by a factor 4 down to Epsilon, each followed by
+          a gather, so that the finer links are judged by the light the coarser ones moved. At about the same
+          time it was the more accurate solve on the bunny box, about as accurate on the museum, and the less
+          accurate on several analytic scenes. Off (the default): refine to Epsilon from the first pass. The
+          budgets step whatever this says.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FormFactorClosure" command="SetFormFactorClosure" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
@@ -363,6 +373,7 @@
         <Property name="TransferMode"/>
         <Property name="MinimumAreaFraction"/>
         <Property name="OccludedEpsilonFactor"/>
+        <Property name="SteppedRefinement"/>
         <Property name="FormFactorClosure"/>
       </PropertyGroup>
       <PropertyGroup label="Iteration">

@@ -60,8 +60,18 @@ struct RadiositySettings
   /// what it corrects.
   bool ReflectionWeights = true;
 
-  /// Budgets, 0 for none. With any of them, refinement runs in passes of falling Epsilon (from
-  /// 1e-2, a factor 4 per pass, down to Epsilon); when a budget would be exceeded the solver
+  /// Refine in passes of falling Epsilon (from 1e-2, a factor 4 per pass, down to Epsilon),
+  /// each pass followed by its gather, so that the finer links are judged by the light the
+  /// coarser ones have moved. Off by default: better on the bunny box at about the same time
+  /// (region L1 0.037 against 0.041 at Epsilon 1e-4, 0.024 against 0.027 at 3e-5), about the
+  /// same on the museum, but worse on several analytic tests (a ball in a uniform room, worst
+  /// face 0.20 against 0.17 off; the coaxial disk at h = 2, 8.4e-4 against 1.7e-4; HRVC's
+  /// energy residual in a closed room 0.0045 against 0.00003), `methods.md`. Budgets always
+  /// step, whatever this says.
+  bool SteppedRefinement = false;
+
+  /// Budgets, 0 for none. With any of them, refinement steps (SteppedRefinement, whatever it
+  /// says); when a budget would be exceeded the solver
   /// stops refining: links over the error bound are kept as they are, and the solution is
   /// finished on the elements it has. The element and link budgets are never exceeded and keep
   /// the result deterministic; the time limit is checked at every link decision after the first

@@ -16,8 +16,9 @@ namespace
 
 using Clock = std::chrono::steady_clock;
 
-/// Under a budget, refinement starts at this Epsilon and divides it by 4 every pass.
-constexpr double CoarsestBudgetedEpsilon = 1e-2;
+/// Stepped (under a budget, or SteppedRefinement), refinement starts at this Epsilon and divides
+/// it by 4 every pass.
+constexpr double CoarsestSteppedEpsilon = 1e-2;
 
 double SecondsSince(Clock::time_point start)
 {
@@ -1219,12 +1220,14 @@ bool RadiositySolver::Solve(const Progress& progress)
 
   // One gather per refinement pass: a link accepted while its source was still dark must be
   // re-examined as soon as light reaches the source, before it carries much of it.
-  // Under a budget, Epsilon falls in steps from a coarse start, so that wherever the budget
-  // stops refinement the whole scene has been refined to the last step (not the first-come
-  // parts of it to the final Epsilon).
+  // Epsilon falls in steps from a coarse start (SteppedRefinement), so that the finer links are
+  // judged by the light the coarser ones moved, and, under a budget, so that wherever the budget
+  // stops refinement the whole scene has been refined to the last step (not the first-come parts
+  // of it to the final Epsilon).
   const RadiositySettings& settings = this->Settings;
   const bool budgeted = settings.MaximumElements > 0 || settings.MaximumLinks > 0 || settings.TimeLimitSeconds > 0.0;
-  double epsilon = budgeted ? std::max(settings.Epsilon, 4.0 * CoarsestBudgetedEpsilon) : settings.Epsilon;
+  const bool stepping = budgeted || settings.SteppedRefinement;
+  double epsilon = stepping ? std::max(settings.Epsilon, 4.0 * CoarsestSteppedEpsilon) : settings.Epsilon;
   double total = elements[TransportElements::Root].ScalarPower.sum();
   while (this->Stats.EmittedPower > 0.0 && this->Stats.Iterations < this->Settings.MaximumIterations)
   {

@@ -121,10 +121,11 @@ def statistic(data, name):
     return array.GetValue(0) if array is not None else None
 
 
-def run(method, knob, value, hierarchy_output, threads, runs, single_above, maximum_shots, time_limit):
+def run(method, knob, value, hierarchy_output, threads, runs, single_above, maximum_shots, time_limit, stepped):
     """Median wall and CPU seconds (all threads) of `runs` solves (one only when it takes more
     than `single_above` seconds), how many ran, and the last solve's output. `maximum_shots`
-    caps Progressive, `time_limit` (seconds) the refinement of the others (0: no cap)."""
+    caps Progressive, `time_limit` (seconds) the refinement of the others (0: no cap), `stepped`
+    switches their SteppedRefinement on."""
     seconds, cpu = [], []
     while len(seconds) < runs and not (seconds and seconds[0] > single_above):
         solver = vtkVectorRadiositySolve()
@@ -136,6 +137,7 @@ def run(method, knob, value, hierarchy_output, threads, runs, single_above, maxi
             solver.SetMaximumShots(maximum_shots)
         else:
             solver.SetTimeLimit(time_limit)
+            solver.SetSteppedRefinement(stepped)
         start, start_cpu = time.monotonic(), time.process_time()
         messages = MessageCollector(solver)
         solver.Update()
@@ -310,7 +312,8 @@ def measure_scene(scene, args):
         values = sweeps[method]
         for value in values:
             seconds, cpu, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
-                                             args.single_run_above, sweep.maximum_shots, args.time_limit)
+                                             args.single_run_above, sweep.maximum_shots, args.time_limit,
+                                             args.stepped_refinement)
             e = metrics.radiosity_errors(output, reference, exclude_emitters="Emission")
             g = metrics.radiosity_errors(output, reference, exclude_emitters="Emission", regions=regions)
             picture = picture_errors(output, scene_data, images[1], images[0]) if images else None
@@ -369,6 +372,9 @@ def main():
                              "is a budget, under which the solver refines in steps of falling Epsilon: it changes "
                              "what is measured (bunny box, Epsilon 1e-4: 0.71 s and 21 iterations with 600 s, 0.61 s "
                              "and 17 without)")
+    parser.add_argument("--stepped-refinement", action="store_true",
+                        help="FaceCluster and VolumeCluster with SteppedRefinement on (as under any budget); into a "
+                             "--out of its own, since the rows are named by method and setting only")
     parser.add_argument("--threads", type=int, default=0)
     parser.add_argument("--bunny-subdivisions", type=int, default=2,
                         help="bunny_box: Loop subdivisions of the bunny (the box gets one fewer)")

@@ -73,7 +73,7 @@ check_panel("FaceClusterHierarchy", vtkFaceClusterHierarchy(),
 import meshes  # noqa: E402
 
 ADVANCED = ("MinimumAreaFraction", "MaximumIterations", "ConvergenceTolerance", "OccludedEpsilonFactor",
-            "NumberOfThreads", "Seed", "CacheSetup", "GenerateElementOutput", "MaximumShots", "ReceiverSamples", "VisibilityRays")
+            "NumberOfThreads", "Seed", "CacheSetup", "GenerateElementOutput", "SteppedRefinement", "MaximumShots", "ReceiverSamples", "VisibilityRays")
 solver_prototype = check_panel(
     "VectorRadiositySolve", vtkVectorRadiositySolve(),
     ("ReflectanceArray", "EmissionArray", "Epsilon", "SamplesPerLink", "TwoSided", "TransferMode", "Method",

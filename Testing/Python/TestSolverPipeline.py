@@ -392,6 +392,20 @@ class SolverPipeline(unittest.TestCase):
         self.assertEqual(vtkVectorRadiositySolve().GetMaximumElements(), 0)
         self.assertEqual(vtkVectorRadiositySolve().GetTimeLimit(), 0.0)
 
+    def test_stepped_refinement_is_what_a_budget_refines(self):
+        self.assertFalse(self.solver.GetSteppedRefinement())
+        stepped, _ = solve(self.sphere, SteppedRefinement=True)
+        budgeted, _ = solve(self.sphere, TimeLimit=600.0)  # a budget steps, and this one is never reached
+        out = stepped.GetOutput()
+        # Epsilon 1e-2, 2.5e-3, 6.25e-4, 1.5625e-4, then 1e-4: a pass each at least.
+        self.assertGreaterEqual(statistic(out, "RefinementPasses"), 5)
+        self.assertGreater(statistic(out, "RefinementPasses"), statistic(self.out, "RefinementPasses"))
+        self.assertEqual(statistic(out, "EpsilonReached"), 1e-4)
+        self.assertEqual(statistic(out, "BudgetReached"), 0)
+        np.testing.assert_array_equal(cell_array(stepped, "Radiosity"), cell_array(budgeted, "Radiosity"))
+        self.assertFalse(np.array_equal(cell_array(stepped, "Radiosity"), cell_array(self.solver, "Radiosity")))
+        self.assertMeanNear(out, EXACT)
+
     def test_pipeline_from_the_hierarchy_filter(self):
         hierarchy = vtkFaceClusterHierarchy()
         hierarchy.SetInputData(meshes.lit_sphere(40, RHO, EMISSION))

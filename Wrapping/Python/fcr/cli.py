@@ -156,6 +156,7 @@ def _solve(args):
     solver.SetMaximumElements(args.max_elements)
     solver.SetMaximumLinks(args.max_links)
     solver.SetTimeLimit(args.time_limit)
+    solver.SetSteppedRefinement(args.stepped_refinement)
     progressive = args.method == "progressive"
     if args.method == "volumecluster":
         solver.SetMethodToVolumeCluster()
@@ -409,6 +410,10 @@ def build_parser():
     solve.add_argument("--max-links", type=int, default=0, help="budget: at most this many links (0: no limit)")
     solve.add_argument("--time-limit", type=float, default=0.0,
                        help="budget: seconds of refinement (0: no limit; the first, coarsest pass always finishes)")
+    solve.add_argument("--stepped-refinement", action="store_true",
+                       help="refine in passes of falling Epsilon (from 1e-2, 4x per pass), each followed by a gather: "
+                            "more accurate on the bunny box at about the same time, less on some analytic scenes "
+                            "(Documentation/methods.md)")
     _add_hierarchy_options(solve, hierarchy_defaults)
     solve.set_defaults(run=_solve)
 
