@@ -7,6 +7,7 @@
 /// VTK, so this is plain std::thread rather than vtkSMPTools.
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <thread>
 #include <vector>
@@ -37,6 +38,41 @@ void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::in
     }
   }
   body(std::int64_t(0), std::min(n, size));
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+}
+
+/// Runs body(i) for every i in [0, n), each thread taking the next i as it finishes one: for a
+/// few items of very different cost (subtrees of the element hierarchy). Each item must write
+/// only its own slots, so the result does not depend on the order or the thread count.
+template <typename Body>
+void ParallelForEachItem(std::int64_t n, const Body& body, unsigned threads = 0)
+{
+  const std::int64_t hardware = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+  const std::int64_t count = std::min(hardware, n);
+  if (count <= 1)
+  {
+    for (std::int64_t i = 0; i < n; ++i)
+    {
+      body(i);
+    }
+    return;
+  }
+  std::atomic<std::int64_t> next(0);
+  auto work = [&]() {
+    for (std::int64_t i = next.fetch_add(1); i < n; i = next.fetch_add(1))
+    {
+      body(i);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::int64_t c = 1; c < count; ++c)
+  {
+    workers.emplace_back(work);
+  }
+  work();
   for (std::thread& worker : workers)
   {
     worker.join();

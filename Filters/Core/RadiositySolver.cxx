@@ -767,7 +767,57 @@ void RadiositySolver::ApplyClosure(Index e, const ClosureSums& above)
   }
 }
 
-void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
+void RadiositySolver::PushPullAll()
+{
+  TransportElements& elements = *this->Hierarchy;
+  // Small hierarchies are not worth the threads (push-pull runs once per iteration).
+  constexpr Index ParallelFromElements = 4096;
+  constexpr int FrontierDepth = 6; // up to 64 subtrees of a binary hierarchy, taken as threads free up
+  if (elements.Count() < ParallelFromElements)
+  {
+    this->Stats.FacePushes += this->PushPull(TransportElements::Root, DirectionalIrradiance());
+    return;
+  }
+  struct Subtree
+  {
+    Index Element;
+    DirectionalIrradiance Above;
+  };
+  std::vector<Subtree> subtrees;
+  std::vector<Index> top; // the non-leaves above the frontier, parents before their children
+  std::function<void(Index, const DirectionalIrradiance&, int)> descend =
+    [&](Index e, const DirectionalIrradiance& above, int depth) {
+      const TransportElement& element = elements[e];
+      if (element.IsLeaf() || depth == FrontierDepth)
+      {
+        subtrees.push_back({ e, above });
+        return;
+      }
+      top.push_back(e);
+      DirectionalIrradiance total = above;
+      total += element.Irradiance;
+      for (int i = 0; i < element.ChildCount; ++i)
+      {
+        descend(element.FirstChild + i, total, depth + 1);
+      }
+    };
+  descend(TransportElements::Root, DirectionalIrradiance(), 0);
+  std::vector<std::int64_t> pushes(subtrees.size(), 0);
+  ParallelForEachItem(
+    static_cast<std::int64_t>(subtrees.size()),
+    [&](std::int64_t i) { pushes[i] = this->PushPull(subtrees[i].Element, subtrees[i].Above); },
+    this->Settings.ThreadCount);
+  for (auto e = top.rbegin(); e != top.rend(); ++e)
+  {
+    this->PullFromChildren(*e); // every child is done: it comes later in `top`, or is a subtree
+  }
+  for (const std::int64_t n : pushes)
+  {
+    this->Stats.FacePushes += n;
+  }
+}
+
+std::int64_t RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
 {
   TransportElements& elements = *this->Hierarchy;
   TransportElement& element = elements[e];
@@ -775,8 +825,7 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
   total += element.Irradiance;
   if (element.IsLeaf() && element.Kind == ElementKind::VolumeCluster && this->Settings.VolumeClustering)
   {
-    this->PushToFaces(element, total);
-    return;
+    return this->PushToFaces(element, total);
   }
   if (element.IsLeaf())
   {
@@ -819,7 +868,7 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
         element.SampledLeaving = leaving / elements.SamplesPerElement;
       }
       element.SourceClosurePower = (element.SourceClosureFactor * element.Area) * b;
-      return;
+      return 0;
     }
     const Vector3 b = Reflect(element.Reflectance, h, element.Emission);
     element.Power = element.NormalSum * b.transpose();
@@ -827,25 +876,36 @@ void RadiositySolver::PushPull(Index e, const DirectionalIrradiance& above)
     element.PeakRadiosity = static_cast<float>(b.mean());
     element.SampledLeaving = b;
     element.SourceClosurePower = (element.SourceClosureFactor * element.Area) * b;
-    return;
+    return 0;
   }
+  std::int64_t pushes = 0;
+  for (int i = 0; i < element.ChildCount; ++i)
+  {
+    pushes += this->PushPull(element.FirstChild + i, total);
+  }
+  this->PullFromChildren(e);
+  return pushes;
+}
+
+void RadiositySolver::PullFromChildren(Index e)
+{
+  TransportElements& elements = *this->Hierarchy;
+  TransportElement& element = elements[e];
   Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
   Vector3 scalarPower = Vector3::Zero(), sourceClosure = Vector3::Zero();
   float peak = 0.0f;
   for (int i = 0; i < element.ChildCount; ++i)
   {
-    const Index child = element.FirstChild + i;
-    this->PushPull(child, total);
-    power += elements[child].Power;
-    scalarPower += elements[child].ScalarPower;
-    sourceClosure += elements[child].SourceClosurePower;
-    peak = std::max(peak, elements[child].PeakRadiosity);
+    const TransportElement& child = elements[element.FirstChild + i];
+    power += child.Power;
+    scalarPower += child.ScalarPower;
+    sourceClosure += child.SourceClosurePower;
+    peak = std::max(peak, child.PeakRadiosity);
   }
-  TransportElement& again = elements[e];
-  again.Power = power;
-  again.ScalarPower = scalarPower;
-  again.SourceClosurePower = sourceClosure;
-  again.PeakRadiosity = peak;
+  element.Power = power;
+  element.ScalarPower = scalarPower;
+  element.SourceClosurePower = sourceClosure;
+  element.PeakRadiosity = peak;
 }
 
 Vector3 RadiositySolver::ReflectionWeight(const TransportLink& link) const
@@ -974,7 +1034,7 @@ void RadiositySolver::SampleReflectedRadiosity()
     this->Settings.ThreadCount, 256);
 }
 
-void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIrradiance& total)
+std::int64_t RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIrradiance& total)
 {
   const TransportElements& elements = *this->Hierarchy;
   Eigen::Matrix3d power = Eigen::Matrix3d::Zero();
@@ -994,7 +1054,7 @@ void RadiositySolver::PushToFaces(TransportElement& element, const DirectionalIr
   element.Power = power;
   element.ScalarPower = scalarPower;
   element.PeakRadiosity = static_cast<float>(peak);
-  this->Stats.FacePushes += element.End - element.Begin;
+  return element.End - element.Begin;
 }
 
 void RadiositySolver::PostProcess()
@@ -1190,7 +1250,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed,
       this->Settings.VolumeClustering);
   TransportElements& elements = *this->Hierarchy;
-  this->PushPull(TransportElements::Root, DirectionalIrradiance());
+  this->PushPullAll();
   if (elements[TransportElements::Root].IsCluster())
   {
     const SelfLinkEstimate self = this->Estimator->SelfLink(TransportElements::Root);
@@ -1272,7 +1332,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     }
     this->Stats.GatherSeconds += SecondsSince(start);
     start = Clock::now();
-    this->PushPull(TransportElements::Root, DirectionalIrradiance());
+    this->PushPullAll();
     this->SampleReflectedRadiosity();
     this->Stats.PushPullSeconds += SecondsSince(start);
     ++this->Stats.Iterations;

@@ -116,7 +116,15 @@ private:
   /// element (its own links and its open self link): the links the closure moves.
   template <typename Visit>
   void ForEachLinkBound(Index e, Visit&& visit) const;
-  void PushPull(Index e, const DirectionalIrradiance& above);
+  /// Push-pull over the whole hierarchy: the top levels in order, the subtrees below them in
+  /// parallel (each writes only its own elements), then the top levels' sums again in order,
+  /// so the result is the serial one bit for bit.
+  void PushPullAll();
+  /// Push-pull of e's subtree (`above`: the irradiance of e's ancestors); returns the face
+  /// pushes it made (volume clustering).
+  std::int64_t PushPull(Index e, const DirectionalIrradiance& above);
+  /// A non-leaf's power, scalar power, source closure power and peak from its children's.
+  void PullFromChildren(Index e);
   /// After a push-pull: the reflected radiosity at each opened cluster's sample points (the
   /// deepest element below it holding each one), for the gather's weighting.
   void SampleReflectedRadiosity();
@@ -124,7 +132,8 @@ private:
   /// face): its kernel-weighted share of the source's sampled reflected radiosity over the mean.
   Vector3 ReflectionWeight(const TransportLink& link) const;
   /// Volume clustering: a leaf cluster's power from all its faces, each lit by `total`.
-  void PushToFaces(TransportElement& element, const DirectionalIrradiance& total);
+  /// Returns how many faces it pushed to.
+  std::int64_t PushToFaces(TransportElement& element, const DirectionalIrradiance& total);
   void PostProcess();
 
   const TriangleMesh& Mesh;
