@@ -504,8 +504,8 @@ void RadiositySolver::CloseFormFactors()
   };
   std::vector<Sum> sums;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
-  std::function<void(Index, const DirectionalIrradiance&, const ClosureSums&)> visit =
-    [&](Index e, const DirectionalIrradiance& above, const ClosureSums& boundsAbove) {
+  std::function<void(Index, const DirectionalIrradiance&, const ClosureSums&, std::vector<Sum>&)> visit =
+    [&](Index e, const DirectionalIrradiance& above, const ClosureSums& boundsAbove, std::vector<Sum>& found) {
       DirectionalIrradiance total = above;
       total += elements[e].Irradiance;
       const ClosureSums bounds = boundsAbove + this->BoundSums[e];
@@ -514,7 +514,7 @@ void RadiositySolver::CloseFormFactors()
       {
         for (int i = 0; i < element.ChildCount; ++i)
         {
-          visit(element.FirstChild + i, total, bounds);
+          visit(element.FirstChild + i, total, bounds, found);
         }
         return;
       }
@@ -522,9 +522,27 @@ void RadiositySolver::CloseFormFactors()
       const double sum = scalar ? total.Vectors[0](0, 0)
         : length > 0.0          ? total.Received(element.NormalSum / length)[0]
                                 : 0.0;
-      sums.push_back({ e, sum, bounds });
+      found.push_back({ e, sum, bounds });
     };
-  visit(TransportElements::Root, DirectionalIrradiance(), ClosureSums());
+  std::vector<Index> top, subtrees;
+  this->SplitForThreads(top, subtrees);
+  if (subtrees.empty())
+  {
+    visit(TransportElements::Root, DirectionalIrradiance(), ClosureSums(), sums);
+  }
+  else
+  {
+    // Each subtree's leaves apart, then all of them in the depth-first order of the serial walk.
+    std::vector<std::vector<Sum>> found(subtrees.size());
+    ParallelForEachItem(
+      static_cast<std::int64_t>(subtrees.size()),
+      [&](std::int64_t i) { visit(subtrees[i], this->IrradianceAbove(subtrees[i]), this->BoundsAbove(subtrees[i]), found[i]); },
+      this->Settings.ThreadCount);
+    for (const std::vector<Sum>& part : found)
+    {
+      sums.insert(sums.end(), part.begin(), part.end());
+    }
+  }
   // Probe the leaves not probed yet (rays are the cost; each leaf is probed once), and find
   // the factor that closes each one's sum: from the sums where no link reaches its bound, else
   // by water filling over the bounds themselves.
@@ -767,45 +785,82 @@ void RadiositySolver::ApplyClosure(Index e, const ClosureSums& above)
   }
 }
 
+void RadiositySolver::SplitForThreads(std::vector<Index>& top, std::vector<Index>& subtrees) const
+{
+  // Small hierarchies are not worth the threads (these walks run several times per iteration).
+  constexpr Index ParallelFromElements = 4096;
+  constexpr int ThreadFrontierDepth = 6; // up to 64 subtrees of a binary hierarchy
+  top.clear();
+  subtrees.clear();
+  const TransportElements& elements = *this->Hierarchy;
+  if (elements.Count() < ParallelFromElements)
+  {
+    return;
+  }
+  std::function<void(Index, int)> descend = [&](Index e, int depth) {
+    const TransportElement& element = elements[e];
+    if (element.IsLeaf() || depth == ThreadFrontierDepth)
+    {
+      subtrees.push_back(e);
+      return;
+    }
+    top.push_back(e);
+    for (int i = 0; i < element.ChildCount; ++i)
+    {
+      descend(element.FirstChild + i, depth + 1);
+    }
+  };
+  descend(TransportElements::Root, 0);
+}
+
+namespace
+{
+/// e's ancestors, the root first.
+std::vector<Index> AncestorsRootFirst(const TransportElements& elements, Index e)
+{
+  std::vector<Index> ancestors;
+  for (Index a = elements[e].Parent; a >= 0; a = elements[a].Parent)
+  {
+    ancestors.push_back(a);
+  }
+  std::reverse(ancestors.begin(), ancestors.end());
+  return ancestors;
+}
+}
+
+DirectionalIrradiance RadiositySolver::IrradianceAbove(Index e) const
+{
+  DirectionalIrradiance above;
+  for (const Index a : AncestorsRootFirst(*this->Hierarchy, e))
+  {
+    above += (*this->Hierarchy)[a].Irradiance;
+  }
+  return above;
+}
+
+RadiositySolver::ClosureSums RadiositySolver::BoundsAbove(Index e) const
+{
+  ClosureSums above;
+  for (const Index a : AncestorsRootFirst(*this->Hierarchy, e))
+  {
+    above = above + this->BoundSums[a];
+  }
+  return above;
+}
+
 void RadiositySolver::PushPullAll()
 {
-  TransportElements& elements = *this->Hierarchy;
-  // Small hierarchies are not worth the threads (push-pull runs once per iteration).
-  constexpr Index ParallelFromElements = 4096;
-  constexpr int FrontierDepth = 6; // up to 64 subtrees of a binary hierarchy, taken as threads free up
-  if (elements.Count() < ParallelFromElements)
+  std::vector<Index> top, subtrees;
+  this->SplitForThreads(top, subtrees);
+  if (subtrees.empty())
   {
     this->Stats.FacePushes += this->PushPull(TransportElements::Root, DirectionalIrradiance());
     return;
   }
-  struct Subtree
-  {
-    Index Element;
-    DirectionalIrradiance Above;
-  };
-  std::vector<Subtree> subtrees;
-  std::vector<Index> top; // the non-leaves above the frontier, parents before their children
-  std::function<void(Index, const DirectionalIrradiance&, int)> descend =
-    [&](Index e, const DirectionalIrradiance& above, int depth) {
-      const TransportElement& element = elements[e];
-      if (element.IsLeaf() || depth == FrontierDepth)
-      {
-        subtrees.push_back({ e, above });
-        return;
-      }
-      top.push_back(e);
-      DirectionalIrradiance total = above;
-      total += element.Irradiance;
-      for (int i = 0; i < element.ChildCount; ++i)
-      {
-        descend(element.FirstChild + i, total, depth + 1);
-      }
-    };
-  descend(TransportElements::Root, DirectionalIrradiance(), 0);
   std::vector<std::int64_t> pushes(subtrees.size(), 0);
   ParallelForEachItem(
     static_cast<std::int64_t>(subtrees.size()),
-    [&](std::int64_t i) { pushes[i] = this->PushPull(subtrees[i].Element, subtrees[i].Above); },
+    [&](std::int64_t i) { pushes[i] = this->PushPull(subtrees[i], this->IrradianceAbove(subtrees[i])); },
     this->Settings.ThreadCount);
   for (auto e = top.rbegin(); e != top.rend(); ++e)
   {

@@ -116,9 +116,17 @@ private:
   /// element (its own links and its open self link): the links the closure moves.
   template <typename Visit>
   void ForEachLinkBound(Index e, Visit&& visit) const;
-  /// Push-pull over the whole hierarchy: the top levels in order, the subtrees below them in
-  /// parallel (each writes only its own elements), then the top levels' sums again in order,
-  /// so the result is the serial one bit for bit.
+  /// The hierarchy split for the walks that run in parallel: `top`, the non-leaves above
+  /// ThreadFrontierDepth (parents before their children), and `subtrees`, the elements below
+  /// them in depth-first order. Empty both when the hierarchy is too small to be worth threads.
+  void SplitForThreads(std::vector<Index>& top, std::vector<Index>& subtrees) const;
+  /// What e's ancestors add up to, root first as the depth-first walks add it: their
+  /// irradiance, and their closure sums.
+  DirectionalIrradiance IrradianceAbove(Index e) const;
+  ClosureSums BoundsAbove(Index e) const;
+  /// Push-pull over the whole hierarchy: the subtrees below the top levels in parallel (each
+  /// writes only its own elements), then the top levels' sums in order, so the result is the
+  /// serial one bit for bit.
   void PushPullAll();
   /// Push-pull of e's subtree (`above`: the irradiance of e's ancestors); returns the face
   /// pushes it made (volume clustering).
