@@ -15,33 +15,49 @@
 namespace fcr
 {
 
+namespace detail
+{
+/// How many threads `threads` asks for (0: one per hardware thread).
+inline std::int64_t ThreadsFor(unsigned threads)
+{
+  return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
+}
+
+/// Runs work(c) for c in [0, count) on count threads, c = 0 on the calling one.
+template <typename Work>
+void OnThreads(std::int64_t count, const Work& work)
+{
+  std::vector<std::thread> workers;
+  for (std::int64_t c = 1; c < count; ++c)
+  {
+    workers.emplace_back([&work, c]() { work(c); });
+  }
+  work(std::int64_t(0));
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+}
+} // namespace detail
+
 /// threads = 0: one per hardware thread.
 template <typename Body>
 void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::int64_t grain = 16384)
 {
-  const std::int64_t hardware = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  const std::int64_t chunks = std::min(hardware, std::max<std::int64_t>(1, n / grain));
+  const std::int64_t chunks = std::min(detail::ThreadsFor(threads), std::max<std::int64_t>(1, n / grain));
   if (chunks <= 1)
   {
     body(std::int64_t(0), n);
     return;
   }
   const std::int64_t size = (n + chunks - 1) / chunks;
-  std::vector<std::thread> workers;
-  for (std::int64_t c = 1; c < chunks; ++c)
-  {
-    const std::int64_t begin = c * size;
-    const std::int64_t end = std::min(n, begin + size);
+  detail::OnThreads(chunks, [&](std::int64_t c) {
+    const std::int64_t begin = c * size, end = std::min(n, begin + size);
     if (begin < end)
     {
-      workers.emplace_back([&body, begin, end]() { body(begin, end); });
+      body(begin, end);
     }
-  }
-  body(std::int64_t(0), std::min(n, size));
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+  });
 }
 
 /// Runs body(i) for every i in [0, n), each thread taking the next i as it finishes one: for a
@@ -50,8 +66,7 @@ void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::in
 template <typename Body>
 void ParallelForEachItem(std::int64_t n, const Body& body, unsigned threads = 0)
 {
-  const std::int64_t hardware = threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
-  const std::int64_t count = std::min(hardware, n);
+  const std::int64_t count = std::min(detail::ThreadsFor(threads), n);
   if (count <= 1)
   {
     for (std::int64_t i = 0; i < n; ++i)
@@ -61,22 +76,12 @@ void ParallelForEachItem(std::int64_t n, const Body& body, unsigned threads = 0)
     return;
   }
   std::atomic<std::int64_t> next(0);
-  auto work = [&]() {
+  detail::OnThreads(count, [&](std::int64_t) {
     for (std::int64_t i = next.fetch_add(1); i < n; i = next.fetch_add(1))
     {
       body(i);
     }
-  };
-  std::vector<std::thread> workers;
-  for (std::int64_t c = 1; c < count; ++c)
-  {
-    workers.emplace_back(work);
-  }
-  work();
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+  });
 }
 
 } // namespace fcr

@@ -304,10 +304,11 @@ def interleaved_growth(method, meshes, small, large, settings, args):
         answers = {}
         for size in (small, large):
             answers[size] = in_child(["--child-solve", paths[size], str(method), json.dumps(settings)], args.limit)
-            if not isinstance(answers[size], dict) or phase_sums(answers[size])["solve_seconds"] is None:
+            solve = phase_sums(answers[size])["solve_seconds"] if isinstance(answers[size], dict) else None
+            if solve is None:
                 print(f"error: FaceCluster at {size:,} gave no solve phases in the interleaved growth: {answers[size]}")
                 return None
-            seconds[size].append(phase_sums(answers[size])["solve_seconds"])
+            seconds[size].append(solve)
         ratios.append(seconds[large][-1] / seconds[small][-1])
         without = {size: seconds[size][-1] - answers[size]["PostProcessSeconds"] for size in (small, large)}
         hierarchical.append(without[large] / without[small])
