@@ -69,8 +69,8 @@ SWEEPS = {
     "bunny_box": Sweep(benchmark_scenes.bunny_box,
                        {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                         "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                        "Progressive": (5e-1, 4.5e-1, 4e-1, 3.5e-1, 3e-1)},
-                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=6000),
+                        "Progressive": (5e-1, 4.5e-1, 4e-1, 3.5e-1, 3e-1, 2.5e-1, 2e-1, 1.5e-1)},
+                       512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=40000),
     "museum": Sweep(benchmark_scenes.museum,
                     {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                      "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
@@ -80,7 +80,7 @@ SWEEPS = {
 
 
 # A scene of the user's own (--mesh): sweeps that reach from a coarse answer to a few percent in
-# minutes on a scene of some 10k to 100k faces; Progressive capped as on the bunny box, since its
+# minutes on a scene of some 10k to 100k faces; Progressive capped (more tightly than on the bunny box), since its
 # cost grows with the square of the faces; errors of region means, robust to the reference's noise.
 OWN_SCENE_SWEEP = dict(values={"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5),
                                "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4),
@@ -302,6 +302,7 @@ def measure_scene(scene, args):
     print(f"hierarchy: {hierarchy_seconds:.2f} s (FaceCluster's one-off preparation, not in its solve time)")
 
     sweeps = {m: args.values.get(m) or sweep.values[m] for m in args.methods}
+    maximum_shots = sweep.maximum_shots if args.maximum_shots is None else args.maximum_shots
     rows = [r for r in read_rows(args.out, scene) if r["method"] in KNOBS and r["value"] not in sweeps.get(r["method"], ())]
     measured = 0
     for method in args.methods:
@@ -312,7 +313,7 @@ def measure_scene(scene, args):
         values = sweeps[method]
         for value in values:
             seconds, cpu, runs, output = run(method, knob, value, hierarchy.GetOutput(), args.threads, args.runs,
-                                             args.single_run_above, sweep.maximum_shots, args.time_limit,
+                                             args.single_run_above, maximum_shots, args.time_limit,
                                              args.stepped_refinement)
             e = metrics.radiosity_errors(output, reference, exclude_emitters="Emission")
             g = metrics.radiosity_errors(output, reference, exclude_emitters="Emission", regions=regions)
@@ -363,6 +364,8 @@ def main():
     parser.add_argument("--volume-epsilons", help="VolumeCluster's Epsilon sweep (default: the scene's)")
     parser.add_argument("--tolerances", help="Progressive's ProgressiveTolerance sweep (default: the scene's)")
     parser.add_argument("--paths", type=int, help="reference paths per face (default: the scene's)")
+    parser.add_argument("--maximum-shots", type=int,
+                        help="Progressive's MaximumShots (default: the scene's; 0: no cap)")
     parser.add_argument("--seed", type=int, default=1999, help="the reference's seed")
     parser.add_argument("--runs", type=int, default=3, help="timed runs per setting (the median counts)")
     parser.add_argument("--single-run-above", type=float, default=30.0,
