@@ -74,9 +74,21 @@ std::string FaceClusterTree::Validate() const
     problem << "array sizes disagree (" << k << " faces, " << n << " nodes)";
     return problem.str();
   }
+  // The look-ups below go anywhere in the arrays (a permutation, children, parents): each loop
+  // asks for what it will read a few items ahead, so the loads find it in cache.
+  constexpr Index Ahead = 16;
   std::vector<char> seen(k, 0);
-  for (Index f : this->FaceOrder)
+  for (Index i = 0; i < k; ++i)
   {
+    if (i + Ahead < k)
+    {
+      const Index ahead = this->FaceOrder[i + Ahead];
+      if (ahead >= 0 && ahead < k)
+      {
+        __builtin_prefetch(&seen[ahead]);
+      }
+    }
+    const Index f = this->FaceOrder[i];
     if (f < 0 || f >= k || seen[f])
     {
       return "the face order is not a permutation of the faces";
@@ -86,6 +98,28 @@ std::string FaceClusterTree::Validate() const
   Index rootCount = 0;
   for (Index node = 0; node < n; ++node)
   {
+    if (node + Ahead < n)
+    {
+      const Index ahead = node + Ahead;
+      if (ahead < k)
+      {
+        const Index begin = this->FaceBegin[ahead];
+        if (begin >= 0 && begin < k)
+        {
+          __builtin_prefetch(&this->FaceOrder[begin]);
+        }
+      }
+      else
+      {
+        for (const Index c : { this->FirstChild[ahead], this->SecondChild[ahead] })
+        {
+          if (c >= 0 && c < n)
+          {
+            __builtin_prefetch(&this->Parent[c]);
+          }
+        }
+      }
+    }
     const Index a = this->FirstChild[node];
     const Index b = this->SecondChild[node];
     const Index p = this->Parent[node];

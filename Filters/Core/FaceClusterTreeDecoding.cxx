@@ -145,6 +145,20 @@ std::string CheckGeometry(const FaceClusterTree& tree, const OrientedBox* boxes)
   }
   enum { BadArea, BadNormalSum, BadCentroid, BadBox };
   const Counts<4> sums = CountOver<4>(tree.FaceCount, n, [&](Index node, Index* count) {
+    // The children lie anywhere in the arrays: ask for those of a node a little ahead, so that
+    // the loads below find them in cache (at a million faces the loop waited on them).
+    constexpr Index Ahead = 16;
+    if (node + Ahead < n)
+    {
+      for (const Index c : { tree.FirstChild[node + Ahead], tree.SecondChild[node + Ahead] })
+      {
+        __builtin_prefetch(&tree.Area[c]);
+        __builtin_prefetch(&tree.NormalSum[c]);
+        __builtin_prefetch(&tree.Centroid[c]);
+        __builtin_prefetch(&boxes[c]);
+        __builtin_prefetch(reinterpret_cast<const char*>(&boxes[c]) + 64);
+      }
+    }
     const Index a = tree.FirstChild[node];
     const Index b = tree.SecondChild[node];
     const double childArea = tree.Area[a] + tree.Area[b];
