@@ -82,6 +82,7 @@ void AddStatistics(const fcr::RadiosityStatistics& s, int method, vtkFieldData* 
   AddStatistic<vtkTypeInt64Array>(fd, "HierarchyNodesPresent", s.HierarchyNodesPresent);
   AddStatistic<vtkDoubleArray>(fd, "SetupSeconds", s.SetupSeconds);
   AddStatistic<vtkDoubleArray>(fd, "RefineSeconds", s.RefineSeconds);
+  AddStatistic<vtkDoubleArray>(fd, "ClosureSeconds", s.ClosureSeconds);
   AddStatistic<vtkDoubleArray>(fd, "GatherSeconds", s.GatherSeconds);
   AddStatistic<vtkDoubleArray>(fd, "PushPullSeconds", s.PushPullSeconds);
   AddStatistic<vtkDoubleArray>(fd, "PostProcessSeconds", s.PostProcessSeconds);

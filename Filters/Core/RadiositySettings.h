@@ -131,6 +131,9 @@ struct RadiosityStatistics
 
   double SetupSeconds = 0.0;       ///< ray-casting scene, per-face sums, volume clusters
   double RefineSeconds = 0.0;      ///< link estimation (samples, rays) and splitting
+  /// Of RefineSeconds: the form factor and source closures after each refinement pass (each
+  /// gathers over every link at unit radiosity; FormFactorClosure.h).
+  double ClosureSeconds = 0.0;
   double GatherSeconds = 0.0;
   double PushPullSeconds = 0.0;
   double PostProcessSeconds = 0.0; ///< per-face radiosity from the leaves' irradiance

@@ -1351,6 +1351,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Threshold = epsilon * this->Stats.EmittedPower;
     start = Clock::now();
     const std::int64_t splits = this->Refine(refineProgress);
+    const Clock::time_point closureStart = Clock::now();
     if (settings.FormFactorClosure && (splits > 0 || this->Stats.RefinementPasses == 0) && !this->Stats.Aborted)
     {
       this->CloseFormFactors(); // the links changed: so did the leaves' form factor sums
@@ -1369,6 +1370,7 @@ bool RadiositySolver::Solve(const Progress& progress)
         }
       }
     }
+    this->Stats.ClosureSeconds += SecondsSince(closureStart);
     if (this->Stats.BudgetReached == Budget::None)
     {
       this->Stats.EpsilonReached = epsilon;

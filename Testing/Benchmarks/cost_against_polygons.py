@@ -52,7 +52,7 @@ import benchmark_scenes  # noqa: E402 (next to this script)
 # The methods in the order they are run and drawn; a method the build lacks is skipped.
 METHOD_NAMES = {"FaceCluster": "FACE_CLUSTER", "VolumeCluster": "VOLUME_CLUSTER", "Progressive": "PROGRESSIVE"}
 STATISTICS = ("Elements", "LeafElements", "Links", "RaysCast", "Shots", "Converged", "UnshotFraction",
-              "EmittedPower", "EnergyResidual", "SetupSeconds", "RefineSeconds", "GatherSeconds", "PushPullSeconds",
+              "EmittedPower", "EnergyResidual", "SetupSeconds", "RefineSeconds", "ClosureSeconds", "GatherSeconds", "PushPullSeconds",
               "PostProcessSeconds", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
               "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds")
 # The solve proper (what the paper's figure 7 plots): the solver's phases after its setup.
@@ -300,6 +300,7 @@ def interleaved_growth(method, meshes, small, large, settings, args):
             print(f"error: no hierarchy at {size:,} for the interleaved growth: {hierarchy}")
             return None
     ratios, hierarchical, seconds = [], [], {small: [], large: []}
+    kept = {small: [], large: []}  # every round's answers, for the phases' growth below
     for round_ in range(args.interleaved_rounds):
         answers = {}
         for size in (small, large):
@@ -309,6 +310,7 @@ def interleaved_growth(method, meshes, small, large, settings, args):
                 print(f"error: FaceCluster at {size:,} gave no solve phases in the interleaved growth: {answers[size]}")
                 return None
             seconds[size].append(solve)
+            kept[size].append(answers[size])
         ratios.append(seconds[large][-1] / seconds[small][-1])
         without = {size: seconds[size][-1] - answers[size]["PostProcessSeconds"] for size in (small, large)}
         hierarchical.append(without[large] / without[small])
@@ -316,6 +318,18 @@ def interleaved_growth(method, meshes, small, large, settings, args):
               f"{seconds[large][-1]:.3f} s at {large:,}: {ratios[-1]:.3f}x; without the post-processing "
               f"{without[small]:.3f} s and {without[large]:.3f} s: {hierarchical[-1]:.3f}x", flush=True)
     growth = statistics.median(ratios)
+    # Where the growth goes: each phase's median at both sizes (the closures apart from the rest
+    # of the refinement passes), and what the solution holds.
+    parts = [("link refinement", lambda a: a["RefineSeconds"] - (a.get("ClosureSeconds") or 0.0)),
+             ("closures", lambda a: a.get("ClosureSeconds") or 0.0), ("gather", lambda a: a["GatherSeconds"]),
+             ("push-pull", lambda a: a["PushPullSeconds"]), ("post-processing", lambda a: a["PostProcessSeconds"])]
+    for what, part in parts:
+        at = {size: statistics.median(part(a) for a in kept[size]) for size in (small, large)}
+        print(f"FaceCluster {what}: {at[small]:.3f} s -> {at[large]:.3f} s "
+              f"({at[large] / at[small] if at[small] > 0 else float('nan'):.2f}x)", flush=True)
+    for what in ("Elements", "LeafElements", "Links", "RaysCast"):
+        print(f"FaceCluster {what}: {kept[small][-1][what]:,} -> {kept[large][-1][what]:,} "
+              f"({kept[large][-1][what] / kept[small][-1][what]:.2f}x)", flush=True)
     print(f"FaceCluster: solve phases {statistics.median(seconds[small]):.3g} s -> "
           f"{statistics.median(seconds[large]):.3g} s, interleaved over {len(ratios)} rounds: median growth "
           f"{growth:.3f}x (rounds {min(ratios):.3f}x to {max(ratios):.3f}x); without the post-processing "

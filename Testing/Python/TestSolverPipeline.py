@@ -23,7 +23,7 @@ STATISTICS = [
     "Method", "Iterations", "RefinementPasses", "Converged", "BudgetReached", "LinksOverError", "EpsilonReached", "Elements", "VolumeClusterElements",
     "FaceClusterElements", "FaceElements", "SubFaceElements", "LeafElements", "LinksCreated", "Links",
     "SelfLinks", "RaysCast", "FacePushes", "ClosedLeaves", "SmallestFormFactorSum", "LargestFormFactorSum", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
-    "RefineSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
+    "RefineSeconds", "ClosureSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
     "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds", "SetupReused",
 ]
@@ -122,6 +122,9 @@ class SolverPipeline(unittest.TestCase):
                   "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "OutputSeconds", "ElementOutputSeconds"]
         self.assertTrue(all(statistic(self.out, name) >= 0.0 for name in stages))
         self.assertLessEqual(statistic(self.out, "RaySceneSeconds"), statistic(self.out, "SetupSeconds"))
+        # The closures are part of the refinement passes, and they ran (FormFactorClosure is on).
+        self.assertGreater(statistic(self.out, "ClosureSeconds"), 0.0)
+        self.assertLessEqual(statistic(self.out, "ClosureSeconds"), statistic(self.out, "RefineSeconds"))
         self.assertLessEqual(sum(statistic(self.out, name) for name in stages), statistic(self.out, "FilterSeconds"))
 
     def test_setup_is_reused_while_the_input_is_unchanged(self):
