@@ -141,6 +141,52 @@ void EmbreeRayCaster::OccludedSegments(
   }
 }
 
+void EmbreeRayCaster::ClosestHits(int count, const Vector3* origins, const Vector3* directions, RayHit* hits) const
+{
+  constexpr int Width = 16;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  alignas(64) RTCRayHit16 rays;
+  alignas(64) int valid[Width];
+  for (int first = 0; first < count; first += Width)
+  {
+    const int n = std::min(Width, count - first);
+    for (int j = 0; j < Width; ++j)
+    {
+      valid[j] = j < n ? -1 : 0;
+      if (j >= n)
+      {
+        continue;
+      }
+      const Vector3& o = origins[first + j];
+      const Vector3& d = directions[first + j];
+      // As ClosestHit without a face left out.
+      rays.ray.org_x[j] = static_cast<float>(o.x());
+      rays.ray.org_y[j] = static_cast<float>(o.y());
+      rays.ray.org_z[j] = static_cast<float>(o.z());
+      rays.ray.dir_x[j] = static_cast<float>(d.x());
+      rays.ray.dir_y[j] = static_cast<float>(d.y());
+      rays.ray.dir_z[j] = static_cast<float>(d.z());
+      rays.ray.tnear[j] = 0.0f;
+      rays.ray.tfar[j] = std::numeric_limits<float>::infinity();
+      rays.ray.time[j] = 0.0f;
+      rays.ray.mask[j] = std::numeric_limits<unsigned>::max();
+      rays.ray.id[j] = static_cast<unsigned>(j);
+      rays.ray.flags[j] = 0;
+      rays.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
+      rays.hit.primID[j] = RTC_INVALID_GEOMETRY_ID;
+      rays.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, this->Impl->Handle, &context, &rays);
+    for (int j = 0; j < n; ++j)
+    {
+      hits[first + j] = rays.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID
+        ? RayHit()
+        : RayHit{ this->Impl->Faces[rays.hit.primID[j]], static_cast<double>(rays.ray.tfar[j]) };
+    }
+  }
+}
+
 RayHit EmbreeRayCaster::ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore, double far) const
 {
   RTCIntersectContext context;

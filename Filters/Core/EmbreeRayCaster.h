@@ -2,7 +2,8 @@
 /// @file EmbreeRayCaster.h
 /// @brief RayCaster over Embree 3: one static triangle scene (single precision, as Embree
 /// stores it), occlusion rays with rtcOccluded1 or, for the sample pairs of a link, in packets of 16 with
-/// rtcOccluded16; closest hits with rtcIntersect1.
+/// rtcOccluded16; closest hits with rtcIntersect1 or, for the closure's enclosure probes, in
+/// packets of 16 with rtcIntersect16.
 
 #include "RayCaster.h"
 
@@ -25,6 +26,7 @@ public:
   void OccludedSegments(
     int count, const Vector3* from, const Vector3* to, bool* occluded, double margin = 1e-4) const override;
 
+  void ClosestHits(int count, const Vector3* origins, const Vector3* directions, RayHit* hits) const override;
   RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore = -1,
     double far = std::numeric_limits<double>::infinity()) const override;
 

@@ -548,6 +548,23 @@ void RadiositySolver::CloseFormFactors()
   // by water filling over the bounds themselves.
   const bool squared = !this->Settings.VolumeClustering;
   std::vector<std::int64_t> rays(sums.size(), 0);
+  // One leaf per task: the new leaves bunch together in the walk's order, so halves of it were
+  // unequal work (at a million faces one thread probed while the other waited).
+  std::vector<std::size_t> unprobed;
+  for (std::size_t i = 0; i < sums.size(); ++i)
+  {
+    if (elements[sums[i].Leaf].Enclosed < 0)
+    {
+      unprobed.push_back(i);
+    }
+  }
+  ParallelForEachItem(
+    static_cast<std::int64_t>(unprobed.size()),
+    [&](std::int64_t j) {
+      const std::size_t i = unprobed[j];
+      elements[sums[i].Leaf].Enclosed = IsEnclosed(elements, sums[i].Leaf, this->Rays, this->Settings.Seed, rays[i]) ? 1 : 0;
+    },
+    unprobed.size() < 16 ? 1u : this->Settings.ThreadCount);
   std::vector<double> factors(sums.size(), 0.0);
   ParallelFor(
     static_cast<std::int64_t>(sums.size()),
@@ -555,11 +572,7 @@ void RadiositySolver::CloseFormFactors()
       std::vector<double> bounds;
       for (std::int64_t i = begin; i < end; ++i)
       {
-        TransportElement& leaf = elements[sums[i].Leaf];
-        if (leaf.Enclosed < 0)
-        {
-          leaf.Enclosed = IsEnclosed(elements, sums[i].Leaf, this->Rays, this->Settings.Seed, rays[i]) ? 1 : 0;
-        }
+        const TransportElement& leaf = elements[sums[i].Leaf];
         const ClosureSums& b = sums[i].Bounds;
         factors[i] = ClosureFactorFromSums(sums[i].FormFactors, b.Bounds, b.Squares, b.Largest, leaf.Enclosed > 0, squared);
         if (std::isnan(factors[i]))
@@ -635,16 +648,47 @@ void RadiositySolver::CloseSources(bool close)
   // (with their emission weights) and of its reflected light (with their reflection
   // weights), with what the receivers' closure moved on them; and the squares of their bounds
   // as the source's form factors (the links' standard deviations there).
-  std::vector<double> emitted(count, 0.0), reflected(count, 0.0), squares(count, 0.0);
+  // The reflection weights are the cost, so the shares are worked out in parallel, each
+  // element's in its own slots (at most its links and its self link), and summed in order.
+  std::vector<std::int64_t>& begin = this->SentShareBegin;
+  begin.assign(static_cast<std::size_t>(count) + 1, 0);
   for (Index e = 0; e < count; ++e)
   {
-    const double area = elements[e].Area;
-    this->ForEachSentLink(e, [&](const TransportLink& link, Index source, double formFactor, double, double sourceBound) {
-      const bool self = link.Source < 0;
-      emitted[source] += area * formFactor * (self ? 1.0 : link.EmissionWeight);
-      reflected[source] += area * formFactor * (self ? 1.0 : this->ReflectionWeight(link).mean());
-      squares[source] += sourceBound * sourceBound;
-    });
+    begin[e + 1] = begin[e] + static_cast<std::int64_t>(elements[e].Links.size()) + 1;
+  }
+  std::vector<SentShare>& shares = this->SentShares;
+  shares.resize(static_cast<std::size_t>(begin[count]));
+  // Blocks of elements taken in turn: the elements' link counts differ by a lot.
+  constexpr Index Block = 64;
+  const Index blocks = (count + Block - 1) / Block;
+  ParallelForEachItem(
+    blocks,
+    [&](std::int64_t block) {
+      for (Index e = block * Block; e < std::min(count, (block + 1) * Block); ++e)
+      {
+        const double area = elements[e].Area;
+        std::int64_t slot = begin[e];
+        this->ForEachSentLink(e, [&](const TransportLink& link, Index source, double formFactor, double, double sourceBound) {
+          const bool self = link.Source < 0;
+          shares[slot++] = { source, area * formFactor * (self ? 1.0 : link.EmissionWeight),
+            area * formFactor * (self ? 1.0 : this->ReflectionWeight(link).mean()), sourceBound * sourceBound };
+        });
+        for (; slot < begin[e + 1]; ++slot)
+        {
+          shares[slot].Source = -1; // links the gather takes nothing from
+        }
+      }
+    },
+    blocks < 8 ? 1u : this->Settings.ThreadCount);
+  std::vector<double> emitted(count, 0.0), reflected(count, 0.0), squares(count, 0.0);
+  for (const SentShare& share : shares)
+  {
+    if (share.Source >= 0)
+    {
+      emitted[share.Source] += share.Emitted;
+      reflected[share.Source] += share.Reflected;
+      squares[share.Source] += share.Square;
+    }
   }
   // The receivers' moves (ClosureMove): per element, the sum of A f over the leaves below whose
   // moves reach no bound (each link then moves by f b^2), pulled up the tree (children come

@@ -168,6 +168,15 @@ private:
   /// Refine's generations of new links and their estimates, kept from pass to pass so that
   /// each pass reuses the memory of the last.
   std::vector<Pending> NextLinks, CurrentLinks;
+  /// CloseSources: what each sent link adds to its source's sums, worked out in parallel and
+  /// then added up in the serial order (so the sums are those of one thread, to the bit).
+  struct SentShare
+  {
+    Index Source;
+    double Emitted, Reflected, Square;
+  };
+  std::vector<SentShare> SentShares;
+  std::vector<std::int64_t> SentShareBegin;
   std::vector<LinkEstimate> Estimates;
   std::vector<SelfLinkEstimate> SelfLinkEstimates;
   double Threshold = 0.0; ///< eps times the emitted power

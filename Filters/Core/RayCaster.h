@@ -42,6 +42,18 @@ public:
     }
   }
 
+  /// ClosestHit for `count` rays at once, origins[i] + t directions[i] for t in (0, infinity),
+  /// no face left out, into hits[i]. The probe rays of one element start close together, so a
+  /// caster can trace them together (EmbreeRayCaster: packets of 16); the answers are those of
+  /// ClosestHit one by one.
+  virtual void ClosestHits(int count, const Vector3* origins, const Vector3* directions, RayHit* hits) const
+  {
+    for (int i = 0; i < count; ++i)
+    {
+      hits[i] = this->ClosestHit(origins[i], directions[i]);
+    }
+  }
+
   /// The nearest face (an index of the mesh the caster was built from) that the ray
   /// origin + t direction meets for t in (0, far), from either side, leaving out the face
   /// `ignore` (the one the ray starts on; -1 for none). Safe to call from several threads.

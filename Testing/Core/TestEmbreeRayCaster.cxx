@@ -155,3 +155,37 @@ TEST(EmbreeRayCaster, SegmentsTracedTogetherAnswerAsOneByOne)
   EXPECT_GT(blocked, 20);
   EXPECT_LT(blocked, total - 200);
 }
+
+TEST(EmbreeRayCaster, ClosestHitsTracedTogetherAnswerAsOneByOne)
+{
+  // The closure's enclosure probes go in packets of 16: each ray must meet the face (and at the
+  // distance) ClosestHit finds for it alone, misses included.
+  const TriangleMesh mesh = Scene(true);
+  const EmbreeRayCaster caster(mesh);
+  std::vector<Vector3> origins, directions;
+  for (int i = 0; i < 23; ++i)
+  {
+    for (int j = 0; j < 23; ++j)
+    {
+      origins.emplace_back(i / 22.0, j / 22.0, -0.25);
+      directions.emplace_back((11 - j) / 11.0, ((i * 5) % 23 - 11) / 11.0, 1.0);
+    }
+  }
+  const int total = static_cast<int>(origins.size());
+  int met = 0;
+  for (const int count : { 1, 5, 16, 17, 40, total })
+  {
+    std::vector<RayHit> together(static_cast<std::size_t>(count));
+    caster.ClosestHits(count, origins.data(), directions.data(), together.data());
+    for (int k = 0; k < count; ++k)
+    {
+      const RayHit alone = caster.ClosestHit(origins[k], directions[k]);
+      ASSERT_EQ(together[k].Face, alone.Face) << "ray " << k << " of " << count;
+      ASSERT_EQ(together[k].Distance, alone.Distance) << "ray " << k << " of " << count;
+      met += count == total && alone.Hit();
+    }
+  }
+  // Some rays meet the squares or the blocker and some leave the scene.
+  EXPECT_GT(met, 50);
+  EXPECT_LT(met, total - 50);
+}

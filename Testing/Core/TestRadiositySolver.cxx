@@ -278,7 +278,11 @@ TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
   SolvedScene scene = Room(6);
   RadiositySettings settings = WithEpsilon(1e-4);
   settings.ThreadCount = 1;
-  const LargeVector<Vector3> one = scene.Solve(settings).Radiosity;
+  const RadiositySolver& solver = scene.Solve(settings);
+  const LargeVector<Vector3> one = solver.Radiosity;
+  // Enough elements for the closures' parallel paths (the source closure's blocks of 64
+  // elements go onto threads from 8 blocks on).
+  EXPECT_GT(solver.Statistics().ElementsCreated, 8 * 64);
   settings.ThreadCount = 2;
   const LargeVector<Vector3> two = scene.Solve(settings).Radiosity;
   settings.ThreadCount = 3;
