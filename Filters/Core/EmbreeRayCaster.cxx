@@ -99,92 +99,89 @@ bool EmbreeRayCaster::Occluded(const Vector3& from, const Vector3& to, double ma
   return ray.tfar < 0.0f; // Embree sets tfar to -inf on a hit
 }
 
+namespace
+{
+constexpr int PacketWidth = 16;
+
+/// Slot j of a packet: the ray origin + t direction for t in [tnear, tfar].
+void SetPacketRay(RTCRay16& rays, int j, const Vector3& origin, const Vector3& direction, float tnear, float tfar)
+{
+  rays.org_x[j] = static_cast<float>(origin.x());
+  rays.org_y[j] = static_cast<float>(origin.y());
+  rays.org_z[j] = static_cast<float>(origin.z());
+  rays.dir_x[j] = static_cast<float>(direction.x());
+  rays.dir_y[j] = static_cast<float>(direction.y());
+  rays.dir_z[j] = static_cast<float>(direction.z());
+  rays.tnear[j] = tnear;
+  rays.tfar[j] = tfar;
+  rays.time[j] = 0.0f;
+  rays.mask[j] = std::numeric_limits<unsigned>::max();
+  rays.id[j] = static_cast<unsigned>(j);
+  rays.flags[j] = 0;
+}
+
+/// Traces `count` rays in packets: fill(j, i) sets packet slot j to ray i, trace(valid) traces
+/// the packet, read(j, i) takes ray i's answer from slot j.
+template <typename Fill, typename Trace, typename Read>
+void InPackets(int count, Fill&& fill, Trace&& trace, Read&& read)
+{
+  alignas(64) int valid[PacketWidth];
+  for (int first = 0; first < count; first += PacketWidth)
+  {
+    const int n = std::min(PacketWidth, count - first);
+    for (int j = 0; j < PacketWidth; ++j)
+    {
+      valid[j] = j < n ? -1 : 0;
+      if (j < n)
+      {
+        fill(j, first + j);
+      }
+    }
+    trace(valid);
+    for (int j = 0; j < n; ++j)
+    {
+      read(j, first + j);
+    }
+  }
+}
+} // namespace
+
 void EmbreeRayCaster::OccludedSegments(
   int count, const Vector3* from, const Vector3* to, bool* occluded, double margin) const
 {
-  constexpr int Width = 16;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) RTCRay16 rays;
-  alignas(64) int valid[Width];
-  for (int first = 0; first < count; first += Width)
-  {
-    const int n = std::min(Width, count - first);
-    for (int j = 0; j < Width; ++j)
-    {
-      valid[j] = j < n ? -1 : 0;
-      if (j >= n)
-      {
-        continue;
-      }
-      const Vector3& a = from[first + j];
-      const Vector3& b = to[first + j];
+  InPackets(
+    count,
+    [&](int j, int i) {
       // As Occluded: the direction is the whole segment, so t runs from 0 to 1 along it.
-      rays.org_x[j] = static_cast<float>(a.x());
-      rays.org_y[j] = static_cast<float>(a.y());
-      rays.org_z[j] = static_cast<float>(a.z());
-      rays.dir_x[j] = static_cast<float>(b.x() - a.x());
-      rays.dir_y[j] = static_cast<float>(b.y() - a.y());
-      rays.dir_z[j] = static_cast<float>(b.z() - a.z());
-      rays.tnear[j] = static_cast<float>(margin);
-      rays.tfar[j] = static_cast<float>(1.0 - margin);
-      rays.time[j] = 0.0f;
-      rays.mask[j] = std::numeric_limits<unsigned>::max();
-      rays.id[j] = static_cast<unsigned>(j);
-      rays.flags[j] = 0;
-    }
-    rtcOccluded16(valid, this->Impl->Handle, &context, &rays);
-    for (int j = 0; j < n; ++j)
-    {
-      occluded[first + j] = rays.tfar[j] < 0.0f; // Embree sets tfar to -inf on a hit
-    }
-  }
+      SetPacketRay(rays, j, from[i], to[i] - from[i], static_cast<float>(margin), static_cast<float>(1.0 - margin));
+    },
+    [&](const int* valid) { rtcOccluded16(valid, this->Impl->Handle, &context, &rays); },
+    [&](int j, int i) { occluded[i] = rays.tfar[j] < 0.0f; }); // Embree sets tfar to -inf on a hit
 }
 
 void EmbreeRayCaster::ClosestHits(int count, const Vector3* origins, const Vector3* directions, RayHit* hits) const
 {
-  constexpr int Width = 16;
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
   alignas(64) RTCRayHit16 rays;
-  alignas(64) int valid[Width];
-  for (int first = 0; first < count; first += Width)
-  {
-    const int n = std::min(Width, count - first);
-    for (int j = 0; j < Width; ++j)
-    {
-      valid[j] = j < n ? -1 : 0;
-      if (j >= n)
-      {
-        continue;
-      }
-      const Vector3& o = origins[first + j];
-      const Vector3& d = directions[first + j];
+  InPackets(
+    count,
+    [&](int j, int i) {
       // As ClosestHit without a face left out.
-      rays.ray.org_x[j] = static_cast<float>(o.x());
-      rays.ray.org_y[j] = static_cast<float>(o.y());
-      rays.ray.org_z[j] = static_cast<float>(o.z());
-      rays.ray.dir_x[j] = static_cast<float>(d.x());
-      rays.ray.dir_y[j] = static_cast<float>(d.y());
-      rays.ray.dir_z[j] = static_cast<float>(d.z());
-      rays.ray.tnear[j] = 0.0f;
-      rays.ray.tfar[j] = std::numeric_limits<float>::infinity();
-      rays.ray.time[j] = 0.0f;
-      rays.ray.mask[j] = std::numeric_limits<unsigned>::max();
-      rays.ray.id[j] = static_cast<unsigned>(j);
-      rays.ray.flags[j] = 0;
+      SetPacketRay(rays.ray, j, origins[i], directions[i], 0.0f, std::numeric_limits<float>::infinity());
       rays.hit.geomID[j] = RTC_INVALID_GEOMETRY_ID;
       rays.hit.primID[j] = RTC_INVALID_GEOMETRY_ID;
       rays.hit.instID[0][j] = RTC_INVALID_GEOMETRY_ID;
-    }
-    rtcIntersect16(valid, this->Impl->Handle, &context, &rays);
-    for (int j = 0; j < n; ++j)
-    {
-      hits[first + j] = rays.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID
+    },
+    [&](const int* valid) { rtcIntersect16(valid, this->Impl->Handle, &context, &rays); },
+    [&](int j, int i) {
+      hits[i] = rays.hit.geomID[j] == RTC_INVALID_GEOMETRY_ID
         ? RayHit()
         : RayHit{ this->Impl->Faces[rays.hit.primID[j]], static_cast<double>(rays.ray.tfar[j]) };
-    }
-  }
+    });
 }
 
 RayHit EmbreeRayCaster::ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore, double far) const
