@@ -679,7 +679,7 @@ void RadiositySolver::CloseSources(bool close)
         }
       }
     },
-    blocks < 8 ? 1u : this->Settings.ThreadCount);
+    begin[count] < 16384 ? 1u : this->Settings.ThreadCount); // few links: not worth a thread
   std::vector<double> emitted(count, 0.0), reflected(count, 0.0), squares(count, 0.0);
   for (const SentShare& share : shares)
   {

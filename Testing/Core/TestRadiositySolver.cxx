@@ -280,9 +280,9 @@ TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
   settings.ThreadCount = 1;
   const RadiositySolver& solver = scene.Solve(settings);
   const LargeVector<Vector3> one = solver.Radiosity;
-  // Enough elements for the closures' parallel paths (the source closure's blocks of 64
-  // elements go onto threads from 8 blocks on).
-  EXPECT_GT(solver.Statistics().ElementsCreated, 8 * 64);
+  // Enough links for the closures' parallel paths (the source closure's shares go onto
+  // threads from 16,384 links on).
+  EXPECT_GT(solver.Statistics().Links, 16384);
   settings.ThreadCount = 2;
   const LargeVector<Vector3> two = scene.Solve(settings).Radiosity;
   settings.ThreadCount = 3;
