@@ -84,4 +84,16 @@ void ParallelForEachItem(std::int64_t n, const Body& body, unsigned threads = 0)
   });
 }
 
+/// Runs body(begin, end) over [0, n) in blocks of `block` items, each thread taking the next
+/// block as it finishes one: for items of very different cost in runs (the solver's elements,
+/// whose link counts differ by orders of magnitude; contiguous halves of them had one thread
+/// gathering over 78% to 92% of the links). Each item must write only its own slots.
+template <typename Body>
+void ParallelForBlocks(std::int64_t n, std::int64_t block, const Body& body, unsigned threads = 0)
+{
+  const std::int64_t blocks = (n + block - 1) / block;
+  ParallelForEachItem(
+    blocks, [&](std::int64_t b) { body(b * block, std::min(n, (b + 1) * block)); }, threads);
+}
+
 } // namespace fcr

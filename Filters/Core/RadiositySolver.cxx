@@ -350,8 +350,8 @@ void RadiositySolver::Gather(bool unitRadiosity)
   TransportElements& elements = *this->Hierarchy;
   const bool scalar = this->Settings.Mode == TransferMode::Scalar;
   this->BoundSums.resize(elements.Count());
-  ParallelFor(
-    elements.Count(),
+  ParallelForBlocks(
+    elements.Count(), 64,
     [&](std::int64_t begin, std::int64_t end) {
       for (std::int64_t e = begin; e < end; ++e)
       {
@@ -486,7 +486,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
         this->BoundSums[e] = bounds;
       }
     },
-    this->Settings.ThreadCount, 256);
+    elements.Count() < 512 ? 1u : this->Settings.ThreadCount);
 }
 
 void RadiositySolver::CloseFormFactors()
@@ -658,13 +658,10 @@ void RadiositySolver::CloseSources(bool close)
   }
   std::vector<SentShare>& shares = this->SentShares;
   shares.resize(static_cast<std::size_t>(begin[count]));
-  // Blocks of elements taken in turn: the elements' link counts differ by a lot.
-  constexpr Index Block = 64;
-  const Index blocks = (count + Block - 1) / Block;
-  ParallelForEachItem(
-    blocks,
-    [&](std::int64_t block) {
-      for (Index e = block * Block; e < std::min(count, (block + 1) * Block); ++e)
+  ParallelForBlocks(
+    count, 64,
+    [&](std::int64_t first, std::int64_t last) {
+      for (Index e = first; e < last; ++e)
       {
         const double area = elements[e].Area;
         std::int64_t slot = begin[e];
