@@ -141,7 +141,7 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   mesh->SetValue(0, static_cast<vtkTypeUInt64>(tree.FaceCount));
   mesh->SetValue(1, tree.MeshChecksum);
 
-  auto topology = vtkLargeArray::New<vtkIdTypeArray>(TopologyName, TopologyComponents, n);
+  auto topology = vtkLargeArray::New<vtkIdTypeArray>(TopologyName, TopologyComponents, n, true);
   vtkIdType* t = topology->GetPointer(0);
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -155,17 +155,17 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   static_assert(sizeof(fcr::Vector3) == 3 * sizeof(double), "Vector3 is 3 packed doubles");
   static_assert(sizeof(fcr::OrientedBox) == BoxComponents * sizeof(double),
     "OrientedBox is center, column-major axes, half extents: 15 packed doubles");
-  auto area = vtkLargeArray::New<vtkDoubleArray>(AreaName, 1, n);
-  auto normalSum = vtkLargeArray::New<vtkDoubleArray>(NormalSumName, 3, n);
-  auto centroid = vtkLargeArray::New<vtkDoubleArray>(CentroidName, 3, n);
-  auto box = vtkLargeArray::New<vtkDoubleArray>(BoxName, BoxComponents, n);
-  auto cost = vtkLargeArray::New<vtkDoubleArray>(MergeCostName, 1, n);
+  auto area = vtkLargeArray::New<vtkDoubleArray>(AreaName, 1, n, true);
+  auto normalSum = vtkLargeArray::New<vtkDoubleArray>(NormalSumName, 3, n, true);
+  auto centroid = vtkLargeArray::New<vtkDoubleArray>(CentroidName, 3, n, true);
+  auto box = vtkLargeArray::New<vtkDoubleArray>(BoxName, BoxComponents, n, true);
+  auto cost = vtkLargeArray::New<vtkDoubleArray>(MergeCostName, 1, n, true);
   std::memcpy(area->GetPointer(0), tree.Area.data(), n * sizeof(double));
   std::memcpy(normalSum->GetPointer(0), tree.NormalSum.data(), n * sizeof(fcr::Vector3));
   std::memcpy(centroid->GetPointer(0), tree.Centroid.data(), n * sizeof(fcr::Vector3));
   std::memcpy(box->GetPointer(0), tree.Box.data(), n * sizeof(fcr::OrientedBox));
   std::memcpy(cost->GetPointer(0), tree.MergeCost.data(), n * sizeof(double));
-  auto order = vtkLargeArray::New<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount);
+  auto order = vtkLargeArray::New<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount, true);
   std::copy(tree.FaceOrder.begin(), tree.FaceOrder.end(), order->GetPointer(0));
 
   for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ version, mesh, topology, order,

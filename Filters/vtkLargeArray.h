@@ -1,10 +1,11 @@
 /**
  * @file vtkLargeArray.h
- * @brief A named VTK array whose memory comes from fcr::AllocateLarge (transparent huge pages).
+ * @brief A named VTK array whose memory comes from fcr::AllocateLarge.
  *
  * Arrays of a value or more per face or node are hundreds of MB at millions of faces; faulting
- * them in VTK's ordinary 4 KiB pages took 4 s of a 3M-face hierarchy's encoding, and a good
- * part of a 1M-face solve's output.
+ * them in VTK's ordinary 4 KiB pages took 4 s of a 3M-face hierarchy's encoding on an earlier
+ * machine, so the hierarchy's arrays ask for huge pages (`hugePages`). The solve's outputs do not:
+ * on the virtual machine of 24 December huge pages made their first touch slower (LargeArray.h).
  */
 #ifndef vtkLargeArray_h
 #define vtkLargeArray_h
@@ -18,14 +19,14 @@ namespace vtkLargeArray
 {
 /// `tuples` tuples of `components` values, not initialised.
 template <typename ArrayT>
-vtkNew<ArrayT> New(const char* name, int components, vtkIdType tuples)
+vtkNew<ArrayT> New(const char* name, int components, vtkIdType tuples, bool hugePages = false)
 {
   using Value = typename ArrayT::ValueType;
   vtkNew<ArrayT> array;
   array->SetName(name);
   array->SetNumberOfComponents(components);
   const vtkIdType values = components * tuples;
-  auto* memory = static_cast<Value*>(fcr::AllocateLarge(static_cast<std::size_t>(values) * sizeof(Value)));
+  auto* memory = static_cast<Value*>(fcr::AllocateLarge(static_cast<std::size_t>(values) * sizeof(Value), hugePages));
   array->SetArray(memory, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   return array;
 }

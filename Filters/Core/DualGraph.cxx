@@ -55,7 +55,7 @@ DualGraph DualGraph::Build(const TriangleMesh& mesh)
     connectivity.add_vertex();
   }
 
-  LargeVector<Index> faceOfHandle; // OpenMesh face index -> our face id
+  HugePageVector<Index> faceOfHandle; // OpenMesh face index -> our face id
   faceOfHandle.reserve(faceCount);
   std::vector<Index> refused;
   for (Index f = 0; f < faceCount; ++f)
@@ -80,7 +80,7 @@ DualGraph DualGraph::Build(const TriangleMesh& mesh)
 
   auto length = [&mesh](Index u, Index v) { return (mesh.Points[u] - mesh.Points[v]).norm(); };
 
-  LargeVector<DualEdge> edges;
+  HugePageVector<DualEdge> edges;
   edges.reserve(3 * faceCount / 2);
   for (const auto edge : connectivity.edges())
   {

@@ -22,7 +22,7 @@ struct DualGraph
 {
   /// One edge per pair of adjacent faces (parallel mesh edges between the same two faces are
   /// fused and their lengths added), FaceA < FaceB, sorted.
-  LargeVector<DualEdge> Edges;
+  HugePageVector<DualEdge> Edges;
 
   /// What the build found odd in the mesh.
   struct Statistics

@@ -121,11 +121,11 @@ public:
   }
 
 private:
-  LargeVector<HeapEntry> Entries;
+  HugePageVector<HeapEntry> Entries;
 };
 
 /// Union-find with path halving: the representative of x's set.
-Index FindRepresentative(LargeVector<Index>& parent, Index x)
+Index FindRepresentative(HugePageVector<Index>& parent, Index x)
 {
   while (parent[x] != x)
   {
@@ -136,9 +136,9 @@ Index FindRepresentative(LargeVector<Index>& parent, Index x)
 }
 
 /// Connected pieces of the dual graph: each becomes one tree.
-Index CountComponents(Index faceCount, const LargeVector<DualEdge>& edges)
+Index CountComponents(Index faceCount, const HugePageVector<DualEdge>& edges)
 {
-  LargeVector<Index> parent(faceCount);
+  HugePageVector<Index> parent(faceCount);
   std::iota(parent.begin(), parent.end(), Index(0));
   auto find = [&parent](Index x) { return FindRepresentative(parent, x); };
   Index components = faceCount;
@@ -205,7 +205,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
 
   // The faces' moments need no connectivity: compute them while OpenMesh builds the dual graph.
   auto start = Clock::now();
-  LargeVector<ClusterMoments> moments(k);
+  HugePageVector<ClusterMoments> moments(k);
   const unsigned threads = this->Threads;
   std::thread momentsWorker([&]() {
     ParallelFor(k, [&](Index begin, Index end) {
@@ -266,8 +266,8 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   report.ZeroAreaFaces = std::count_if(tree.Area.begin(), tree.Area.begin() + k, [](double a) { return !(a > 0.0); });
 
   // Per live cluster, in a slot: a merged node takes its first child's slot.
-  LargeVector<std::vector<Neighbour>> adjacency(k);
-  LargeVector<Index> slotOf(nodeCount, -1);
+  HugePageVector<std::vector<Neighbour>> adjacency(k);
+  HugePageVector<Index> slotOf(nodeCount, -1);
   std::iota(slotOf.begin(), slotOf.begin() + k, Index(0));
 
   double modelArea = 0.0;
@@ -282,7 +282,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   };
 
   // Every dual edge is priced once, in parallel, for both of its faces' lists.
-  LargeVector<double> edgeCost(graph.Edges.size());
+  HugePageVector<double> edgeCost(graph.Edges.size());
   ParallelFor(static_cast<Index>(graph.Edges.size()), [&](Index begin, Index end) {
     for (Index i = begin; i < end; ++i)
     {
@@ -293,7 +293,7 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
   report.CandidatesPriced += static_cast<Index>(graph.Edges.size());
   {
     // One allocation per list: count the degrees first (growing by push_back took three).
-    LargeVector<std::int32_t> degree(k, 0);
+    HugePageVector<std::int32_t> degree(k, 0);
     for (const DualEdge& e : graph.Edges)
     {
       ++degree[e.FaceA];
@@ -310,13 +310,13 @@ bool FaceClusterBuilder::Build(const TriangleMesh& mesh, FaceClusterTree& tree, 
     adjacency[e.FaceA].push_back({ e.FaceB, e.Length, edgeCost[i] });
     adjacency[e.FaceB].push_back({ e.FaceA, e.Length, edgeCost[i] });
   }
-  LargeVector<double>().swap(edgeCost);
-  LargeVector<DualEdge>().swap(graph.Edges);
+  HugePageVector<double>().swap(edgeCost);
+  HugePageVector<DualEdge>().swap(graph.Edges);
 
   // Neighbour lists are not updated when a neighbour merges: their entries may name merged
   // nodes, resolved to the live cluster holding them through `live` (union-find with path
   // halving), and compacted when the list is next read.
-  LargeVector<Index> live(nodeCount);
+  HugePageVector<Index> live(nodeCount);
   std::iota(live.begin(), live.end(), Index(0));
   auto find = [&live](Index x) { return FindRepresentative(live, x); };
   // Resolves a live node's list to live neighbours, fused (shared lengths add), sorted by id.

@@ -1,11 +1,20 @@
 #pragma once
 /// @file LargeArray.h
-/// @brief std::vector with an allocator that backs large arrays by transparent huge pages.
+/// @brief std::vector with an allocator for arrays of a size proportional to the mesh; those the
+/// hierarchy build reads at random are backed by transparent huge pages.
 ///
 /// The hierarchy build touches several arrays of hundreds of bytes per face once, at random;
 /// with 4 KiB pages a good part of its time went to page faults and TLB misses. Asking the
 /// kernel for 2 MiB pages (madvise MADV_HUGEPAGE; Debian's default THP mode is "madvise")
-/// made a 320k-face build about 15% faster (measured: 3.4-3.8 s against 2.95 s).
+/// made a 320k-face build about 15% faster (measured: 3.4-3.8 s against 2.95 s), and still 7%
+/// at 1M faces on the machine of 24 December (4.95-5.11 s against 5.36-5.44 s).
+///
+/// Only those arrays ask (HugePageVector). The solve's arrays are written once and then read
+/// in order or a little at a time, and on the virtual machine of 24 December a fresh huge page
+/// was slow to first touch whenever the host had taken its memory back: writing 48 MB took 1 to
+/// 100 ms in huge pages and 8 to 17 ms in 4 KiB pages, and the 1M-face solve filter took 1.35 s
+/// without the advice against 1.61 s with it (medians of 7 interleaved rounds).
+/// Documentation/cost-against-polygons.md has the measurements.
 
 #include <sys/mman.h>
 
@@ -17,9 +26,9 @@
 namespace fcr
 {
 
-/// Memory for `bytes` bytes, backed by huge pages when large; release it with std::free (so a
-/// VTK array can take it over with VTK_DATA_ARRAY_FREE).
-inline void* AllocateLarge(std::size_t bytes)
+/// Memory for `bytes` bytes, with `hugePages` backed by huge pages when large; release it with
+/// std::free (so a VTK array can take it over with VTK_DATA_ARRAY_FREE).
+inline void* AllocateLarge(std::size_t bytes, bool hugePages = false)
 {
   constexpr std::size_t hugePage = std::size_t(2) << 20;
   if (bytes < (std::size_t(4) << 20))
@@ -37,20 +46,28 @@ inline void* AllocateLarge(std::size_t bytes)
   {
     throw std::bad_alloc();
   }
-  madvise(memory, rounded, MADV_HUGEPAGE); // advice only: without THP it is plain memory
+  if (hugePages)
+  {
+    madvise(memory, rounded, MADV_HUGEPAGE); // advice only: without THP it is plain memory
+  }
   return memory;
 }
 
-template <typename T>
+template <typename T, bool HugePages = false>
 struct LargeArrayAllocator
 {
   using value_type = T;
   static constexpr std::size_t HugePage = std::size_t(2) << 20;
   static constexpr std::size_t Threshold = std::size_t(4) << 20; // smaller arrays: plain new
+  template <typename U>
+  struct rebind
+  {
+    using other = LargeArrayAllocator<U, HugePages>;
+  };
 
   LargeArrayAllocator() noexcept = default;
   template <typename U>
-  LargeArrayAllocator(const LargeArrayAllocator<U>&) noexcept
+  LargeArrayAllocator(const LargeArrayAllocator<U, HugePages>&) noexcept
   {
   }
 
@@ -61,7 +78,7 @@ struct LargeArrayAllocator
     {
       return std::allocator<T>().allocate(n);
     }
-    return static_cast<T*>(AllocateLarge(bytes));
+    return static_cast<T*>(AllocateLarge(bytes, HugePages));
   }
 
   void deallocate(T* memory, std::size_t n) noexcept
@@ -77,12 +94,12 @@ struct LargeArrayAllocator
   }
 
   template <typename U>
-  bool operator==(const LargeArrayAllocator<U>&) const noexcept
+  bool operator==(const LargeArrayAllocator<U, HugePages>&) const noexcept
   {
     return true;
   }
   template <typename U>
-  bool operator!=(const LargeArrayAllocator<U>&) const noexcept
+  bool operator!=(const LargeArrayAllocator<U, HugePages>&) const noexcept
   {
     return false;
   }
@@ -91,5 +108,9 @@ struct LargeArrayAllocator
 /// A vector for arrays of a size proportional to the mesh.
 template <typename T>
 using LargeVector = std::vector<T, LargeArrayAllocator<T>>;
+
+/// The same, backed by huge pages when large: for the hierarchy build's arrays, read at random.
+template <typename T>
+using HugePageVector = std::vector<T, LargeArrayAllocator<T, true>>;
 
 } // namespace fcr
