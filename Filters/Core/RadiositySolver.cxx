@@ -486,7 +486,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
         this->BoundSums[e] = bounds;
       }
     },
-    elements.Count() < 512 ? 1u : this->Settings.ThreadCount);
+    elements.Count() < 512 ? 1u : this->Settings.ThreadCount); // as the grain of 256 before: small solves stay on one thread
 }
 
 void RadiositySolver::CloseFormFactors()
