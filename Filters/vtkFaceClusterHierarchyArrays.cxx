@@ -128,6 +128,29 @@ bool ReadIntegers(vtkFieldData* fd, const char* name, int components, IntegerVal
   }
   return true;
 }
+/// The arrays' checksum as written, when there is one: a single 64-bit integer of any signedness
+/// (a file read back may hold it as another 64-bit integer type). Anything else: none, and the
+/// arrays are checked in full.
+bool ReadChecksum(vtkFieldData* fd, std::uint64_t& checksum)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(fd->GetAbstractArray(ChecksumName));
+  if (!array || array->GetNumberOfValues() != 1 || array->GetDataTypeSize() != 8)
+  {
+    return false;
+  }
+  switch (array->GetDataType())
+  {
+    case VTK_LONG:
+    case VTK_UNSIGNED_LONG:
+    case VTK_LONG_LONG:
+    case VTK_UNSIGNED_LONG_LONG:
+    case VTK_ID_TYPE:
+      std::memcpy(&checksum, array->GetVoidPointer(0), sizeof checksum);
+      return true;
+    default:
+      return false;
+  }
+}
 } // namespace
 
 void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
@@ -168,8 +191,27 @@ void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fd)
   auto order = vtkLargeArray::New<vtkIdTypeArray>(FaceOrderName, 1, tree.FaceCount, true);
   std::copy(tree.FaceOrder.begin(), tree.FaceOrder.end(), order->GetPointer(0));
 
+  // The checksum of what was written: a solve that finds it unchanged need not check the
+  // arrays node by node.
+  fcr::FaceClusterTreeArrays written;
+  written.Version = fcr::FaceClusterTree::Version;
+  written.FaceCount = static_cast<std::uint64_t>(tree.FaceCount);
+  written.MeshChecksum = tree.MeshChecksum;
+  written.Topology = { reinterpret_cast<const std::int64_t*>(t), static_cast<std::size_t>(topology->GetNumberOfValues()) };
+  written.FaceOrder = { reinterpret_cast<const std::int64_t*>(order->GetPointer(0)), static_cast<std::size_t>(order->GetNumberOfValues()) };
+  const auto values = [](vtkDoubleArray* array) {
+    return fcr::ValueSpan<double>{ array->GetPointer(0), static_cast<std::size_t>(array->GetNumberOfValues()) };
+  };
+  written.Area = values(area);
+  written.NormalSum = values(normalSum);
+  written.Centroid = values(centroid);
+  written.Box = values(box);
+  written.MergeCost = values(cost);
+  auto checksum = vtkLargeArray::New<vtkTypeUInt64Array>(ChecksumName, 1, 1);
+  checksum->SetValue(0, fcr::HierarchyChecksum(written));
+
   for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ version, mesh, topology, order,
-         area, normalSum, centroid, box, cost })
+         area, normalSum, centroid, box, cost, checksum })
   {
     fd->AddArray(array);
   }
@@ -188,8 +230,13 @@ void Remove(vtkFieldData* fd)
   }
 }
 
-bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemText, fcr::DecodedGeometry keep)
+bool Decode(
+  vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemText, fcr::DecodedGeometry keep, bool* asWritten)
 {
+  if (asWritten)
+  {
+    *asWritten = false;
+  }
   std::ostringstream problem;
   auto fail = [&]() {
     problemText = problem.str();
@@ -218,6 +265,7 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
     return fail();
   }
   fcr::FaceClusterTreeArrays arrays;
+  arrays.HasChecksum = ReadChecksum(fd, arrays.Checksum);
   arrays.Version = version.Values.Data[0];
   arrays.FaceCount = static_cast<std::uint64_t>(mesh.Values.Data[0]);
   arrays.MeshChecksum = mesh.Checksum;
@@ -259,7 +307,7 @@ bool Decode(vtkFieldData* fd, fcr::FaceClusterTree& tree, std::string& problemTe
     }
     keepAlive = std::move(kept);
   }
-  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree, keep, std::move(keepAlive));
+  const std::string invalid = fcr::DecodeFaceClusterTree(arrays, tree, keep, std::move(keepAlive), asWritten);
   if (!invalid.empty())
   {
     problem << invalid;

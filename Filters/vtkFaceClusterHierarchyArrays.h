@@ -1,6 +1,6 @@
 /**
  * @file vtkFaceClusterHierarchyArrays.h
- * @brief The face cluster hierarchy as field-data arrays (version 1), and back.
+ * @brief The face cluster hierarchy as field-data arrays (version 2), and back.
  *
  * The layout is documented in Documentation/hierarchy-arrays.md. Every array name starts with
  * "FaceClusterHierarchy"; decoding checks the version, every size and the tree's structure,
@@ -27,9 +27,10 @@ constexpr const char* NormalSumName = "FaceClusterHierarchyNormalSum";
 constexpr const char* CentroidName = "FaceClusterHierarchyCentroid";
 constexpr const char* BoxName = "FaceClusterHierarchyBox";
 constexpr const char* MergeCostName = "FaceClusterHierarchyMergeCost";
+constexpr const char* ChecksumName = "FaceClusterHierarchyChecksum"; // of the arrays above, as written
 /// Every array of the hierarchy.
 inline constexpr const char* AllNames[] = { VersionName, MeshName, TopologyName, FaceOrderName, AreaName,
-  NormalSumName, CentroidName, BoxName, MergeCostName };
+  NormalSumName, CentroidName, BoxName, MergeCostName, ChecksumName };
 
 /// Replaces any hierarchy arrays in `fieldData` with those of `tree`.
 void Encode(const fcr::FaceClusterTree& tree, vtkFieldData* fieldData);
@@ -42,9 +43,11 @@ void Remove(vtkFieldData* fieldData);
 
 /// Restores the tree. Returns false and says why when an array is missing, of the wrong
 /// version or size, or the structure is inconsistent.
-/// `keep`: what of the arrays the tree gets (FaceClusterTreeDecoding.h); all are checked.
+/// `keep`: what of the arrays the tree gets (FaceClusterTreeDecoding.h); all are checked, unless
+/// FaceClusterHierarchyChecksum shows them as the builder wrote them (then `asWritten`, when
+/// given, is set true).
 bool Decode(vtkFieldData* fieldData, fcr::FaceClusterTree& tree, std::string& problem,
-  fcr::DecodedGeometry keep = fcr::DecodedGeometry::All);
+  fcr::DecodedGeometry keep = fcr::DecodedGeometry::All, bool* asWritten = nullptr);
 
 /// Decode, then check that the hierarchy was built for `mesh` (face count and checksum of
 /// points and triangles): a hierarchy that rode along while the mesh was edited is refused.

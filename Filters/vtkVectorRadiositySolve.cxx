@@ -353,6 +353,7 @@ struct vtkVectorRadiositySolve::PreparedInput
   bool VolumeClustering = false;
   fcr::TriangleMesh Mesh;
   fcr::FaceClusterTree Tree;
+  bool TreeAsWritten = false; ///< its checksum matched: not checked node by node
   // Not the Embree scene: a filter can outlive Embree's own state at the exit of pvbatch, and
   // releasing a scene then aborts (pthread_mutex_lock failed).
 };
@@ -522,7 +523,8 @@ int vtkVectorRadiositySolve::RequestData(
     {
       fcr::FaceClusterTree& tree = prepared->Tree;
       bool fits =
-        vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving);
+        vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving,
+          &prepared->TreeAsWritten);
       stages.HierarchyDecode = stages.Lap();
       if (fits)
       {
@@ -609,6 +611,7 @@ int vtkVectorRadiositySolve::RequestData(
     AddStatistics(s, this->Method, output->GetFieldData());
     AddStatistics(stages, output->GetFieldData());
     AddStatistic<vtkIntArray>(output->GetFieldData(), "SetupReused", reused ? 1 : 0);
+    AddStatistic<vtkIntArray>(output->GetFieldData(), "HierarchyAsWritten", this->Prepared->TreeAsWritten ? 1 : 0);
     vtkDebugMacro("Solved " << mesh.FaceCount() << " faces: " << s.ElementsCreated << " elements, " << s.Links
                             << " links, " << s.Iterations << " iterations, energy residual " << s.EnergyResidual);
   }

@@ -13,6 +13,7 @@ packages=(
   libgl2ps-dev libglew-dev libhdf5-mpi-dev libjpeg-dev libnetcdf-dev libpng-dev libtiff-dev
   libxml2-dev zlib1g-dev libtheora-dev libx11-dev libxt-dev libgl-dev libglu1-mesa-dev liblzma-dev
   libembree-dev libopenmesh-dev libeigen3-dev libtbb-dev
+  libxxhash-dev                          # the mesh checksum of the hierarchy (header-only)
   libgtest-dev googletest
   xvfb xauth
   python3-numpy python3-matplotlib       # the Python tests, fcr.metrics, the charts (paraview itself depends on matplotlib)

@@ -40,5 +40,8 @@ add_custom_command(
   COMMENT "Compiling in the Cornell box data")
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
+# xxHash (libxxhash-dev) for the mesh checksum, header-only (XXH_INLINE_ALL): nothing to link.
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED DOC "the xxHash header (Debian: libxxhash-dev)")
+target_include_directories(fcrCore PRIVATE "${XXHASH_INCLUDE_DIR}")
 target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore embree Threads::Threads)
 set_target_properties(fcrCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -18,8 +18,9 @@ namespace fcr
 class FaceClusterTree
 {
 public:
-  /// Version of the layout (and of the field-data encoding built on it).
-  static constexpr int Version = 1;
+  /// Version of the layout (and of the field-data encoding built on it). 2: the mesh checksum
+  /// is XXH3 (1 was FNV-1a, ten times slower to check).
+  static constexpr int Version = 2;
 
   Index FaceCount = 0;
   std::uint64_t MeshChecksum = 0;

@@ -2,6 +2,10 @@
 
 #include "ParallelFor.h"
 
+// Header-only: the hash is inlined, nothing to link.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -187,6 +191,44 @@ std::string CheckGeometry(const FaceClusterTree& tree, const OrientedBox* boxes)
 }
 } // namespace
 
+std::uint64_t HierarchyChecksum(const FaceClusterTreeArrays& arrays)
+{
+  struct Bytes
+  {
+    const void* Data;
+    std::size_t Size;
+  };
+  const std::uint64_t header[3] = { static_cast<std::uint64_t>(arrays.Version), arrays.FaceCount, arrays.MeshChecksum };
+  const auto bytes = [](const auto& span) { return Bytes{ span.Data, span.Size * sizeof(*span.Data) }; };
+  const Bytes parts[] = { { header, sizeof header }, bytes(arrays.Topology), bytes(arrays.FaceOrder),
+    bytes(arrays.Area), bytes(arrays.NormalSum), bytes(arrays.Centroid), bytes(arrays.Box), bytes(arrays.MergeCost) };
+  constexpr std::size_t Block = std::size_t(1) << 20;
+  struct Piece
+  {
+    const char* Data;
+    std::size_t Size;
+  };
+  std::vector<Piece> pieces;
+  std::vector<std::uint64_t> lengths;
+  for (const Bytes& part : parts)
+  {
+    lengths.push_back(part.Size);
+    for (std::size_t offset = 0; offset < part.Size; offset += Block)
+    {
+      pieces.push_back({ static_cast<const char*>(part.Data) + offset, std::min(Block, part.Size - offset) });
+    }
+  }
+  std::vector<std::uint64_t> hashes(pieces.size() + lengths.size());
+  ParallelFor(static_cast<std::int64_t>(pieces.size()), [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t i = begin; i < end; ++i)
+    {
+      hashes[i] = XXH3_64bits(pieces[i].Data, pieces[i].Size);
+    }
+  }, 0, 1);
+  std::copy(lengths.begin(), lengths.end(), hashes.begin() + static_cast<std::ptrdiff_t>(pieces.size()));
+  return XXH3_64bits(hashes.data(), hashes.size() * sizeof(std::uint64_t));
+}
+
 const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays)
 {
   static_assert(sizeof(OrientedBox) == BoxComponents * sizeof(double),
@@ -195,9 +237,13 @@ const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays)
 }
 
 std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree, DecodedGeometry keep,
-  std::shared_ptr<const void> keepAlive)
+  std::shared_ptr<const void> keepAlive, bool* asWritten)
 {
   tree = FaceClusterTree();
+  if (asWritten)
+  {
+    *asWritten = false;
+  }
   std::ostringstream problem;
   if (arrays.Version != FaceClusterTree::Version)
   {
@@ -297,6 +343,15 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
     {
       tree.Roots.push_back(static_cast<Index>(i));
     }
+  }
+  // As the builder wrote them: nothing to check node by node.
+  if (arrays.HasChecksum && HierarchyChecksum(arrays) == arrays.Checksum)
+  {
+    if (asWritten)
+    {
+      *asWritten = true;
+    }
+    return std::string();
   }
   std::string inconsistent = tree.Validate();
   if (inconsistent.empty())

@@ -36,6 +36,9 @@ struct FaceClusterTreeArrays
   ValueSpan<double> Centroid;       ///< 3 per node
   ValueSpan<double> Box;            ///< 15 per node: center, column-major axes, half extents
   ValueSpan<double> MergeCost;      ///< 1 per node
+  /// The checksum written with the arrays (FaceClusterHierarchyChecksum), when there is one.
+  bool HasChecksum = false;
+  std::uint64_t Checksum = 0;
 };
 
 constexpr int TopologyComponents = 5;
@@ -50,16 +53,27 @@ enum class DecodedGeometry
   ForSolving
 };
 
+/// XXH3 of the arrays' values: the version, the face count and the mesh checksum, then each
+/// array's length and values in the order of FaceClusterTreeArrays, hashed in blocks of 1 MiB on
+/// all hardware threads and the blocks' hashes hashed in order (the same for any thread count).
+/// vtkFaceClusterHierarchy writes it with the arrays.
+std::uint64_t HierarchyChecksum(const FaceClusterTreeArrays& arrays);
+
 /// Restores `tree` from `arrays`. Returns an empty string on success; otherwise what is wrong
 /// (sizes, version, structure, or geometry that does not add up: a non-finite value, a
 /// negative area, a node's area, normal sum or centroid not its children's, axes that are not
 /// orthonormal, a box that does not contain its children's) and leaves `tree` empty.
 /// The checks run on all hardware threads; what they find does not depend on how many.
+/// Arrays whose checksum matches HierarchyChecksum are as the builder wrote them: the structure
+/// and geometry checks are left out (at 100k faces they took 7 ms of each solve); any edit of a
+/// value changes the checksum, and the arrays are checked in full.
 /// With `keepAlive` (an owner of the memory `arrays` point to), a tree decoded ForSolving views
 /// the arrays instead of copying them (FaceClusterTreeArray.h), and holds keepAlive as long as
-/// it does; the arrays must not change meanwhile.
+/// it does; the arrays must not change meanwhile. `asWritten`, when given, says whether the
+/// checksum matched (and the checks were left out).
 std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClusterTree& tree,
-  DecodedGeometry keep = DecodedGeometry::All, std::shared_ptr<const void> keepAlive = nullptr);
+  DecodedGeometry keep = DecodedGeometry::All, std::shared_ptr<const void> keepAlive = nullptr,
+  bool* asWritten = nullptr);
 
 /// Checks a decoded tree against the mesh it claims to belong to: face count, checksum, and
 /// every leaf's area, centroid and box against its triangle. Empty when it fits. `boxes`: the

@@ -1,47 +1,22 @@
 #include "TriangleMesh.h"
 
-#include <cstring>
+// Header-only: the hash is inlined, nothing to link.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 namespace fcr
 {
-namespace
-{
-constexpr std::uint64_t FnvOffset = 14695981039346656037ull;
-constexpr std::uint64_t FnvPrime = 1099511628211ull;
-
-inline void Mix(std::uint64_t& hash, std::uint64_t word)
-{
-  for (int byte = 0; byte < 8; ++byte)
-  {
-    hash ^= (word >> (8 * byte)) & 0xffu;
-    hash *= FnvPrime;
-  }
-}
-} // namespace
 
 std::uint64_t MeshChecksum(const TriangleMesh& mesh)
 {
-  std::uint64_t hash = FnvOffset;
-  Mix(hash, mesh.Points.size());
-  Mix(hash, mesh.Triangles.size());
-  for (const Triangle& t : mesh.Triangles)
-  {
-    for (Index v : t)
-    {
-      Mix(hash, static_cast<std::uint64_t>(v));
-    }
-  }
-  for (const Vector3& p : mesh.Points)
-  {
-    for (int axis = 0; axis < 3; ++axis)
-    {
-      std::uint64_t bits;
-      const double value = p[axis];
-      std::memcpy(&bits, &value, sizeof bits);
-      Mix(hash, bits);
-    }
-  }
-  return hash;
+  // XXH3 runs at memory speed; the byte-wise FNV-1a of hierarchy version 1 took 4 ms of each
+  // solve at 100k faces, one dependent multiply per byte.
+  static_assert(sizeof(Triangle) == 3 * sizeof(std::int64_t) && sizeof(Vector3) == 3 * sizeof(double),
+    "triangles and points are packed 64-bit values");
+  const std::uint64_t counts[2] = { mesh.Points.size(), mesh.Triangles.size() };
+  std::uint64_t hash = XXH3_64bits(counts, sizeof counts);
+  hash = XXH3_64bits_withSeed(mesh.Triangles.data(), mesh.Triangles.size() * sizeof(Triangle), hash);
+  return XXH3_64bits_withSeed(mesh.Points.data(), mesh.Points.size() * sizeof(Vector3), hash);
 }
 
 } // namespace fcr

@@ -37,7 +37,8 @@ struct TriangleMesh
   double Area(Index face) const { return 0.5 * this->DoubleAreaNormal(face).norm(); }
 };
 
-/// A 64-bit FNV-1a checksum over the triangles' vertex ids and the exact bits of the points.
+/// A 64-bit checksum: XXH3 of the point and triangle counts, seeding XXH3 of the triangles'
+/// vertex ids, seeding XXH3 of the exact bits of the points (all as 64-bit little-endian values).
 /// A hierarchy built for one mesh is refused on a mesh with another checksum.
 std::uint64_t MeshChecksum(const TriangleMesh& mesh);
 

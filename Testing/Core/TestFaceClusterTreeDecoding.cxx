@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iterator>
 #include <limits>
@@ -120,9 +121,9 @@ TEST_F(FaceClusterTreeDecoding, BuiltTreesComeBackIdentical)
 
 TEST_F(FaceClusterTreeDecoding, SizesAndVersionAreNamed)
 {
+  this->Arrays.Arrays.Version = 1; // the layout of the FNV-1a checksum
+  EXPECT_TRUE(Has(Decoded(this->Arrays), "version 1; this build reads version 2"));
   this->Arrays.Arrays.Version = 2;
-  EXPECT_TRUE(Has(Decoded(this->Arrays), "version 2; this build reads version 1"));
-  this->Arrays.Arrays.Version = 1;
 
   this->Arrays.Topology.pop_back();
   EXPECT_TRUE(Has(Decoded(this->Arrays), "FaceClusterHierarchyTopology has"));
@@ -289,6 +290,58 @@ TEST(FaceClusterTreeDecodingLarge, CountsAreOfAllNodes)
   FaceClusterTree decoded;
   ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving), "");
   EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, mesh, BoxesOf(flat.View())), "3 of 28800 leaves do not match"));
+}
+
+// The checksum stands for the checks only while every value is as written: any edit of any
+// array, the header included, changes it, and the arrays are then checked in full.
+TEST(FaceClusterTreeDecodingChecksum, MatchesOnlyTheArraysAsWritten)
+{
+  const TriangleMesh mesh = fixtures::Grid(70); // 9,800 faces: the boxes span three 1 MiB blocks
+  const FaceClusterTree tree = Built(mesh);
+  Flat flat(tree);
+  const std::uint64_t written = HierarchyChecksum(flat.View());
+  EXPECT_EQ(HierarchyChecksum(flat.View()), written) << "the same for the same values";
+  flat.Arrays.HasChecksum = true;
+  flat.Arrays.Checksum = written;
+  FaceClusterTree decoded;
+  bool asWritten = false;
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten), "");
+  EXPECT_TRUE(asWritten);
+  EXPECT_EQ(decoded.Roots, tree.Roots);
+  EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, mesh, BoxesOf(flat.View())), "");
+
+  const Index last = tree.NodeCount() - 1;
+  const std::vector<std::pair<const char*, std::function<void(Flat&)>>> edits = {
+    { "version", [](Flat& f) { f.Arrays.Version += 1; } },
+    { "face count", [](Flat& f) { f.Arrays.FaceCount += 1; } },
+    { "mesh checksum", [](Flat& f) { f.Arrays.MeshChecksum ^= 1; } },
+    { "topology", [](Flat& f) { f.Topology[5 * 77 + 4] += 1; } },
+    { "face order", [](Flat& f) { std::swap(f.FaceOrder[3], f.FaceOrder[9000]); } },
+    { "area", [](Flat& f) { f.Area[5000] = std::nextafter(f.Area[5000], 1.0); } },
+    { "normal sum", [](Flat& f) { f.NormalSum[3 * 12000 + 2] *= -1.0; } },
+    { "centroid", [](Flat& f) { f.Centroid[0] += 1e-12; } },
+    { "box, last block", [last](Flat& f) { f.Box[15 * last + 14] += 1e-9; } },
+    { "merge cost", [](Flat& f) { f.MergeCost[15000] += 1.0; } },
+    { "one value fewer", [](Flat& f) { f.MergeCost.pop_back(); } },
+  };
+  for (const auto& [what, edit] : edits)
+  {
+    Flat edited(tree);
+    edit(edited);
+    EXPECT_NE(HierarchyChecksum(edited.View()), written) << what;
+  }
+
+  // An inconsistent edit under the old checksum is checked, and refused.
+  const double area = flat.Area[150];
+  flat.Area[150] *= 1.5; // a leaf: its parent no longer adds up
+  const std::string refused = DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten);
+  EXPECT_TRUE(Has(refused, "1 of 19599 nodes have an area that is not the sum of their children's")) << refused;
+  EXPECT_FALSE(asWritten);
+  // A consistent one is checked, and accepted.
+  flat.Area[150] = area;
+  flat.MergeCost[15000] += 1.0;
+  ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten), "");
+  EXPECT_FALSE(asWritten);
 }
 
 TEST_F(FaceClusterTreeDecoding, LeavesAreCheckedAgainstTheMesh)

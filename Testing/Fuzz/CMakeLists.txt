@@ -17,7 +17,8 @@ add_executable(FuzzHierarchyDecoding
   "${core_dir}/FaceClusterTreeDecoding.cxx"
   "${core_dir}/OrientedBox.cxx"
   "${core_dir}/TriangleMesh.cxx")
-target_include_directories(FuzzHierarchyDecoding PRIVATE "${core_dir}")
+find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED DOC "the xxHash header (Debian: libxxhash-dev)")
+target_include_directories(FuzzHierarchyDecoding PRIVATE "${core_dir}" "${XXHASH_INCLUDE_DIR}")
 target_link_libraries(FuzzHierarchyDecoding PRIVATE Eigen3::Eigen)
 set(fuzz_flags -g -O1 -fno-omit-frame-pointer -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_compile_options(FuzzHierarchyDecoding PRIVATE ${fuzz_flags})

@@ -15,7 +15,8 @@ import meshes
 
 ADDED = ("FaceClusterId", "FaceClusterHierarchyVersion", "FaceClusterHierarchyMesh", "FaceClusterHierarchyTopology",
          "FaceClusterHierarchyFaceOrder", "FaceClusterHierarchyArea", "FaceClusterHierarchyNormalSum",
-         "FaceClusterHierarchyCentroid", "FaceClusterHierarchyBox", "FaceClusterHierarchyMergeCost")
+         "FaceClusterHierarchyCentroid", "FaceClusterHierarchyBox", "FaceClusterHierarchyMergeCost",
+         "FaceClusterHierarchyChecksum")
 
 
 def run(mesh, **properties):

@@ -17,7 +17,7 @@ from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 from fcr.messages import MessageCollector
 
 import meshes
-from pipelines import solve, with_hierarchy
+from pipelines import solve, statistic, with_hierarchy
 
 RESULTS = ("Radiosity", "Irradiance")
 
@@ -77,11 +77,34 @@ class HierarchyFiles(unittest.TestCase):
         self.assertEqual(meshes.differences(mesh, solver.GetOutput()), [], "the output is not the input")
         return messages.errors[0]
 
-    def solves_alike(self, mesh):
+    def solves_alike(self, mesh, as_written=1):
+        """Solves `mesh` to the same radiosity; `as_written`: whether its hierarchy's checksum
+        should match (HierarchyAsWritten)."""
         solver, messages = solve(mesh)
         self.assertEqual(messages.errors, [])
         radiosity = vtk_to_numpy(solver.GetOutput().GetCellData().GetArray("Radiosity"))
         self.assertTrue(np.array_equal(radiosity, self.radiosity))
+        self.assertEqual(statistic(solver.GetOutput(), "HierarchyAsWritten"), as_written)
+
+    def test_checksum_spares_the_checks_only_for_the_arrays_as_written(self):
+        self.solves_alike(self.mesh)
+        self.solves_alike(meshes.read_vtp(meshes.write_vtp(self.mesh, self.path("as-written.vtp"))))
+        # A value nothing checks (a merge cost) edited: the checksum no longer matches, the
+        # arrays are checked in full, and they pass.
+        edited = meshes.snapshot(self.mesh)
+        cost = edited.GetFieldData().GetArray("FaceClusterHierarchyMergeCost")
+        cost.SetValue(self.nodes - 1, cost.GetValue(self.nodes - 1) + 1.0)
+        self.solves_alike(edited, as_written=0)
+        # No checksum, or one that is not a 64-bit integer: checked in full.
+        edited = meshes.snapshot(self.mesh)
+        edited.GetFieldData().RemoveArray("FaceClusterHierarchyChecksum")
+        self.solves_alike(edited, as_written=0)
+        self.solves_alike(converted(self.mesh, "FaceClusterHierarchyChecksum", vtkDoubleArray), as_written=0)
+        # An area edited under the old checksum: checked, and refused.
+        edited = meshes.snapshot(self.mesh)
+        area = edited.GetFieldData().GetArray("FaceClusterHierarchyArea")
+        area.SetValue(self.nodes - 1, 2.0 * area.GetValue(self.nodes - 1))
+        self.refused(edited, "not the sum of their children's")
 
     def test_32_and_64_bit_hierarchy_id_arrays_are_read_alike(self):
         for array_type in (vtkIntArray, vtkTypeInt64Array):

@@ -18,6 +18,7 @@ HIERARCHY_ARRAYS = [
     "FaceClusterHierarchyVersion", "FaceClusterHierarchyMesh", "FaceClusterHierarchyTopology",
     "FaceClusterHierarchyFaceOrder", "FaceClusterHierarchyArea", "FaceClusterHierarchyNormalSum",
     "FaceClusterHierarchyCentroid", "FaceClusterHierarchyBox", "FaceClusterHierarchyMergeCost",
+    "FaceClusterHierarchyChecksum",
 ]
 
 

@@ -26,6 +26,7 @@ STATISTICS = [
     "RefineSeconds", "ClosureSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
     "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds", "SetupReused",
+    "HierarchyAsWritten",
 ]
 
 # Inside a closed enclosure of uniform reflectance rho and emission e, B = e / (1 - rho).
