@@ -319,15 +319,18 @@ bool Decode(
 bool DecodeForMesh(
   vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
 {
-  return Decode(fd, tree, problemText) && CheckForMesh(fd, mesh, tree, problemText);
+  bool asWritten = false;
+  return Decode(fd, tree, problemText, fcr::DecodedGeometry::All, &asWritten) &&
+    CheckForMesh(fd, mesh, tree, problemText, asWritten);
 }
 
-bool CheckForMesh(vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText)
+bool CheckForMesh(
+  vtkFieldData* fd, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problemText, bool asWritten)
 {
   // A tree decoded for solving has no boxes of its own: Decode checked the array's shape.
   vtkDoubleArray* boxes = tree.Box.empty() ? vtkDoubleArray::SafeDownCast(fd->GetAbstractArray(BoxName)) : nullptr;
   const std::string problem = fcr::CheckFaceClusterTreeMesh(
-    tree, mesh, boxes ? reinterpret_cast<const fcr::OrientedBox*>(boxes->GetPointer(0)) : nullptr);
+    tree, mesh, boxes ? reinterpret_cast<const fcr::OrientedBox*>(boxes->GetPointer(0)) : nullptr, asWritten);
   if (!problem.empty())
   {
     problemText = problem + "; rebuild it with vtkFaceClusterHierarchy";

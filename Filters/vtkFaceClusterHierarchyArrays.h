@@ -57,8 +57,10 @@ bool DecodeForMesh(vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::
 /// The second half of DecodeForMesh, for a tree already decoded from `fieldData` (in either
 /// way): false (the tree emptied, the reason in `problem`) when it was not built for `mesh` or
 /// its leaves were edited.
-bool CheckForMesh(
-  vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree, std::string& problem);
+/// `asWritten`: what Decode said of the arrays (then only the face count and checksum are
+/// compared; FaceClusterTreeDecoding.h).
+bool CheckForMesh(vtkFieldData* fieldData, const fcr::TriangleMesh& mesh, fcr::FaceClusterTree& tree,
+  std::string& problem, bool asWritten = false);
 }
 
 #endif

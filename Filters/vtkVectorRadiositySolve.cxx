@@ -528,7 +528,8 @@ int vtkVectorRadiositySolve::RequestData(
       stages.HierarchyDecode = stages.Lap();
       if (fits)
       {
-        fits = vtkFaceClusterHierarchyArrays::CheckForMesh(input->GetFieldData(), prepared->Mesh, tree, problem);
+        fits = vtkFaceClusterHierarchyArrays::CheckForMesh(
+          input->GetFieldData(), prepared->Mesh, tree, problem, prepared->TreeAsWritten);
         stages.HierarchyMeshCheck = stages.Lap();
       }
       if (!fits)

@@ -366,7 +366,8 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
   return std::string();
 }
 
-std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh, const OrientedBox* boxes)
+std::string CheckFaceClusterTreeMesh(
+  const FaceClusterTree& tree, const TriangleMesh& mesh, const OrientedBox* boxes, bool asWritten)
 {
   boxes = boxes ? boxes : tree.Box.data();
   std::ostringstream problem;
@@ -382,6 +383,10 @@ std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const Triangle
     problem << "the mesh's points or triangles changed since the hierarchy was built (checksum " << checksum
             << ", hierarchy built for " << tree.MeshChecksum << ")";
     return problem.str();
+  }
+  if (asWritten)
+  {
+    return std::string();
   }
   if (!boxes && mesh.FaceCount() > 0)
   {

@@ -78,8 +78,11 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
 /// Checks a decoded tree against the mesh it claims to belong to: face count, checksum, and
 /// every leaf's area, centroid and box against its triangle. Empty when it fits. `boxes`: the
 /// nodes' boxes (at least the leaves'), when the tree was decoded ForSolving; else tree.Box.
-std::string CheckFaceClusterTreeMesh(
-  const FaceClusterTree& tree, const TriangleMesh& mesh, const OrientedBox* boxes = nullptr);
+/// `asWritten`: the tree's arrays matched their checksum (DecodeFaceClusterTree), which covers
+/// the mesh checksum too: the builder computed the leaves from the mesh that checksum stands
+/// for, so once the mesh's checksum matches the leaves are not checked one by one.
+std::string CheckFaceClusterTreeMesh(const FaceClusterTree& tree, const TriangleMesh& mesh,
+  const OrientedBox* boxes = nullptr, bool asWritten = false);
 
 /// `arrays`' boxes as the tree holds them (the same 15 packed doubles); null when there are none.
 const OrientedBox* BoxesOf(const FaceClusterTreeArrays& arrays);

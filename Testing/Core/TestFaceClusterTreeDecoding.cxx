@@ -309,6 +309,11 @@ TEST(FaceClusterTreeDecodingChecksum, MatchesOnlyTheArraysAsWritten)
   EXPECT_TRUE(asWritten);
   EXPECT_EQ(decoded.Roots, tree.Roots);
   EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, mesh, BoxesOf(flat.View())), "");
+  // As written, the leaves are the builder's for the mesh of the checksum: only that is compared.
+  EXPECT_EQ(CheckFaceClusterTreeMesh(decoded, mesh, BoxesOf(flat.View()), true), "");
+  TriangleMesh moved = mesh;
+  moved.Points[5].z() += 1e-9;
+  EXPECT_TRUE(Has(CheckFaceClusterTreeMesh(decoded, moved, BoxesOf(flat.View()), true), "changed since the hierarchy was built"));
 
   const Index last = tree.NodeCount() - 1;
   const std::vector<std::pair<const char*, std::function<void(Flat&)>>> edits = {
