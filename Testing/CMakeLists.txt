@@ -230,7 +230,7 @@ add_test(NAME Benchmark.ErrorAgainstTimeSmoke
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/error_against_time.py"
     --scenes cornell_box,bunny_box,museum --bunny-subdivisions 0 --museum-faces 3000
     --epsilons 1e-2 --volume-epsilons 1e-2 --tolerances 5e-1 --maximum-shots 2000 --paths 4 --runs 1 --images
-    --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke")
+    --side-by-side 2 --targets 0.6,0.3 --out "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke" --cache "${CMAKE_CURRENT_BINARY_DIR}/ErrorAgainstTimeSmoke")
 set_tests_properties(Benchmark.ErrorAgainstTimeSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT "${fcr_python_env}"
   FAIL_REGULAR_EXPRESSION "error: ;Traceback")
 

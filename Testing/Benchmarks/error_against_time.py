@@ -16,7 +16,10 @@ the scene's camera against the reference's picture. Writes error-against-time-SC
 and error_against_time_SCENE.png to --out/images (the settings run replace the rows of the same
 method and value in an existing CSV, so methods and settings can be added one at a time), and
 prints per scene the table of the fastest setting of each method that reaches each error in the
-scene's targets (Documentation/methods.md quotes runs). PYTHONPATH=build/python; matplotlib
+scene's targets (Documentation/methods.md quotes runs). --side-by-side ROUNDS then times the
+settings that table pairs in turn, one solve each per round, and prints the median of the
+rounds' ratios: the settings a minute apart in the sweep can meet the machine in different
+states. PYTHONPATH=build/python; matplotlib
 (python3-matplotlib) draws the charts; --images needs an X server (xvfb-run -a).
 
 --mesh charts a scene of your own instead: any mesh file `python3 -m fcr solve` reads, with its
@@ -181,6 +184,66 @@ def fastest_table(rows, targets, metric="l1"):
     return "\n".join(lines)
 
 
+def side_by_side_pairs(rows, targets, metric, single_above):
+    """The pairs of settings the table compares, FaceCluster's first, for each target and other
+    method: "reach" (each the fastest setting to reach the target) and "match" (the other's
+    fastest to reach it against FaceCluster's fastest with an error no larger than that
+    setting's). Settings slower than `single_above` seconds are left out."""
+    def fastest(method, bound):
+        reached = [r for r in rows if r["method"] == method and r.get(metric) is not None and r[metric] <= bound
+                   and r["seconds"] <= single_above]
+        return min(reached, key=lambda r: r["seconds"]) if reached else None
+
+    pairs = []
+    for target in targets:
+        for method in [m for m in KNOBS if m != "FaceCluster" and any(r["method"] == m for r in rows)]:
+            other = fastest(method, target)
+            if other is None:
+                continue
+            for kind, bound in (("reach", target), ("match", other[metric])):
+                pairs.append(dict(target=target, kind=kind, face=fastest("FaceCluster", bound), other=other))
+    return pairs
+
+
+def side_by_side(pairs, hierarchy_output, args, maximum_shots):
+    """Times each pair's two settings in turn, one solve each per round (the order alternating),
+    so that both meet the same state of the machine; the median of the rounds' ratios."""
+    settings = {}
+    for pair in pairs:
+        for row in (pair["face"], pair["other"]):
+            if row is not None:
+                settings[(row["method"], row["value"])] = row
+    seconds = {key: [] for key in settings}
+    keys = list(settings)
+    for round_ in range(args.side_by_side):
+        for key in (keys if round_ % 2 == 0 else reversed(keys)):
+            method, value = key
+            took, _, _, _ = run(method, KNOBS[method], value, hierarchy_output, args.threads, 1, args.single_run_above,
+                                maximum_shots, args.time_limit, args.stepped_refinement)
+            seconds[key].append(took)
+    lines = [f"Side by side, {args.side_by_side} rounds (one solve of each setting per round; median seconds, median "
+             f"and range of the rounds' ratios):",
+             "| target | pairing | FaceCluster | other | FaceCluster faster by (median of rounds) | range |",
+             "| --- | --- | --- | --- | --- | --- |"]
+    results = []
+    for pair in pairs:
+        other = (pair["other"]["method"], pair["other"]["value"])
+        if pair["face"] is None:
+            lines.append(f"| {pair['target']:g} | {pair['kind']} | no setting in the sweep | {other[0]} "
+                         f"{KNOBS[other[0]]} {other[1]:g} | - | - |")
+            continue
+        face = (pair["face"]["method"], pair["face"]["value"])
+        ratios = [o / f for o, f in zip(seconds[other], seconds[face])]
+        result = dict(pair, ratio=statistics.median(ratios), low=min(ratios), high=max(ratios),
+                      face_seconds=statistics.median(seconds[face]), other_seconds=statistics.median(seconds[other]))
+        results.append(result)
+        lines.append(f"| {pair['target']:g} | {pair['kind']} | Epsilon {face[1]:g}: {result['face_seconds']:.4f} s | "
+                     f"{other[0]} {KNOBS[other[0]]} {other[1]:g}: {result['other_seconds']:.3f} s | "
+                     f"{result['ratio']:.3g}x | {result['low']:.3g}x to {result['high']:.3g}x |")
+    print("\n".join(lines) + "\n", flush=True)
+    return results
+
+
 def chart(rows, reference_row, path, title):
     import matplotlib
 
@@ -254,7 +317,7 @@ def redraw(args):
             print(f"error: no {csv_path(args.out, scene)} to redraw")
             return 1
         draw(rows, args.out, scene)
-        print(f"{scene}:\n" + fastest_table(rows, SWEEPS[scene].targets, SWEEPS[scene].table_metric))
+        print(f"{scene}:\n" + fastest_table(rows, args.targets or SWEEPS[scene].targets, SWEEPS[scene].table_metric))
     return 0
 
 
@@ -338,6 +401,12 @@ def measure_scene(scene, args):
                   f"L2 {g.l2:.4f} (noise {g.reference_noise_l1:.4f}, {g.reference_noise_l2:.4f}){shown}", flush=True)
     rows.sort(key=lambda r: (list(KNOBS).index(r["method"]), -r["value"]))  # each sweep from coarse to fine
     metric = sweep.table_metric
+    if args.side_by_side > 0 and "FaceCluster" in METHODS:
+        pairs = [p for p in side_by_side_pairs(rows, args.targets or sweep.targets, metric, args.single_run_above)
+                 if p["other"]["method"] in METHODS and p["other"]["method"] in args.methods]
+        results = side_by_side(pairs, hierarchy.GetOutput(), args, maximum_shots)
+        if any(not r["low"] > 0.0 for r in results):
+            print(f"error: {scene}: a side-by-side solve took no time")
     measured_errors = [r[metric] for r in rows if r.get(metric) is not None]
     noise = rows[0].get("noise_" + metric) if rows else None
     if measured_errors and noise is not None and noise > 0.5 * min(measured_errors):
@@ -368,6 +437,12 @@ def main():
                         help="Progressive's MaximumShots (default: the scene's; 0: no cap)")
     parser.add_argument("--seed", type=int, default=1999, help="the reference's seed")
     parser.add_argument("--runs", type=int, default=3, help="timed runs per setting (the median counts)")
+    parser.add_argument("--targets", help="comma-separated errors for the table and --side-by-side (default: the "
+                                          "scene's, 0.2,0.1,0.05,0.03)")
+    parser.add_argument("--side-by-side", type=int, default=0, metavar="ROUNDS",
+                        help="then time the pairs of settings the table compares (and, per target, FaceCluster's "
+                             "fastest with an error no larger than the other's) in turn for ROUNDS rounds, and print "
+                             "the median ratio (settings over --single-run-above seconds left out)")
     parser.add_argument("--single-run-above", type=float, default=30.0,
                         help="settings whose first run takes longer are run once")
     parser.add_argument("--time-limit", type=float, default=0.0,
@@ -392,6 +467,7 @@ def main():
     args = parser.parse_args()
     args.scenes = [s for s in args.scenes.split(",") if s]
     args.methods = [m for m in args.methods.split(",") if m]
+    args.targets = tuple(numbers(args.targets or ""))
     args.own_scene = None
     args.out = args.out or (os.getcwd() if args.mesh else os.path.join(SOURCE, "Documentation"))
     if args.mesh:
@@ -430,7 +506,7 @@ def main():
             writer.writerows(rows)
         picture = draw(rows, args.out, scene)
         print(f"-> {csv_path(args.out, scene)}, {picture}\n")
-        print(fastest_table(rows, SWEEPS[scene].targets, SWEEPS[scene].table_metric) + "\n")
+        print(fastest_table(rows, args.targets or SWEEPS[scene].targets, SWEEPS[scene].table_metric) + "\n")
         # What the smoke run checks: every setting measured, errors finite and below 100%.
         bad = [r for r in rows if not (0.0 <= r["l1"] < 1.0 and 0.0 <= r["l2"] < 1.0 and r["seconds"] > 0.0)]
         expected = sum(len(args.values.get(m) or SWEEPS[scene].values[m]) for m in args.methods if m in METHODS)
