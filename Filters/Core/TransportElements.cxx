@@ -54,16 +54,28 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
   , SampleSeed(seed)
 {
   const Index solverCount = static_cast<Index>(this->Volumes.SolverFaces.size());
-  this->CumulativeArea.assign(solverCount + 1, 0.0);
-  this->CumulativeReflectedArea.assign(solverCount + 1, Vector3::Zero());
-  this->CumulativeEmittingArea.assign(solverCount + 1, Vector3::Zero());
+  this->CumulativeArea.resize(solverCount + 1);
+  this->CumulativeReflectedArea.resize(solverCount + 1);
+  this->CumulativeEmittingArea.resize(solverCount + 1);
+  // Each face's terms first, on all threads: the faces are read in the solver's order, anywhere
+  // in the mesh (at 100k faces the serial loop took 2.2 ms). Then the running sums in order.
+  ParallelFor(solverCount, [&](std::int64_t begin, std::int64_t end) {
+    for (std::int64_t s = begin; s < end; ++s)
+    {
+      const Index f = this->Volumes.SolverFaces[s];
+      const double area = mesh.Area(f);
+      this->CumulativeArea[s + 1] = area;
+      this->CumulativeReflectedArea[s + 1] = area * materials.Reflectance[f];
+      this->CumulativeEmittingArea[s + 1] = area * materials.Emission[f];
+    }
+  });
+  this->CumulativeArea[0] = 0.0;
+  this->CumulativeReflectedArea[0] = this->CumulativeEmittingArea[0] = Vector3::Zero();
   for (Index s = 0; s < solverCount; ++s)
   {
-    const Index f = this->Volumes.SolverFaces[s];
-    const double area = mesh.Area(f);
-    this->CumulativeArea[s + 1] = this->CumulativeArea[s] + area;
-    this->CumulativeReflectedArea[s + 1] = this->CumulativeReflectedArea[s] + area * materials.Reflectance[f];
-    this->CumulativeEmittingArea[s + 1] = this->CumulativeEmittingArea[s] + area * materials.Emission[f];
+    this->CumulativeArea[s + 1] += this->CumulativeArea[s];
+    this->CumulativeReflectedArea[s + 1] += this->CumulativeReflectedArea[s];
+    this->CumulativeEmittingArea[s + 1] += this->CumulativeEmittingArea[s];
   }
 
   if (twoSided)
