@@ -63,20 +63,25 @@ class Sweep(NamedTuple):
     maximum_shots: int = 0
 
 
+# Both Epsilon sweeps start denser where the coarse answers lie: a factor of 3 between settings
+# there hid the fastest setting to reach an error (on the bunny box FaceCluster's region L1 is
+# 0.19 at 1e-2, 0.17 at 8e-3 in 4% more time, 0.13 at 3e-3), for both methods alike.
+COARSE = (3e-2, 2e-2, 1e-2, 7e-3, 5e-3, 3e-3)
+
 SWEEPS = {
     "cornell_box": Sweep(benchmark_scenes.cornell_box,
-                         {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                          "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
+                         {"FaceCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                          "VolumeCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5),
                           "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                          4096, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
     "bunny_box": Sweep(benchmark_scenes.bunny_box,
-                       {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                        "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                       {"FaceCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                        "VolumeCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                         "Progressive": (5e-1, 4.5e-1, 4e-1, 3.5e-1, 3e-1, 2.5e-1, 2e-1, 1.5e-1)},
                        512, 8, "region_l1", (0.2, 0.1, 0.05, 0.03), maximum_shots=40000),
     "museum": Sweep(benchmark_scenes.museum,
-                    {"FaceCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
-                     "VolumeCluster": (1e-2, 3e-3, 1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                    {"FaceCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
+                     "VolumeCluster": COARSE + (1e-3, 3e-4, 1e-4, 3e-5, 1e-5, 3e-6),
                      "Progressive": (5e-1, 3e-1, 1e-1, 3e-2, 1e-2)},
                     2048, 8, "l1", (0.2, 0.1, 0.05, 0.03)),
 }
