@@ -38,25 +38,22 @@ EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_uniq
       vertices[3 * i + axis] = static_cast<float>(mesh.Points[i][axis]);
     }
   }
-  std::size_t kept = 0;
-  for (Index f = 0; f < mesh.FaceCount(); ++f)
-  {
-    kept += mesh.Area(f) > 0.0 ? 1 : 0;
-  }
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), kept));
-  std::size_t next = 0;
-  this->Impl->Faces.resize(kept);
+  LargeVector<Index>& faces = this->Impl->Faces;
+  faces.reserve(static_cast<std::size_t>(mesh.FaceCount()));
   for (Index f = 0; f < mesh.FaceCount(); ++f)
   {
     if (mesh.Area(f) > 0.0)
     {
-      this->Impl->Faces[next] = f;
-      for (int corner = 0; corner < 3; ++corner)
-      {
-        indices[3 * next + corner] = static_cast<unsigned>(mesh.Triangles[f][corner]);
-      }
-      ++next;
+      faces.push_back(f);
+    }
+  }
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), faces.size()));
+  for (std::size_t i = 0; i < faces.size(); ++i)
+  {
+    for (int corner = 0; corner < 3; ++corner)
+    {
+      indices[3 * i + corner] = static_cast<unsigned>(mesh.Triangles[faces[i]][corner]);
     }
   }
   rtcCommitGeometry(geometry);

@@ -1304,7 +1304,7 @@ void RadiositySolver::PostProcess()
   double absorbed = 0.0;
   for (Index f = 0; f < k; ++f)
   {
-    const double area = this->Mesh.Area(f);
+    const double area = this->FaceArea[f];
     const Vector3 absorptance = Vector3::Ones() - this->Materials.Reflectance[f];
     absorbed += area * absorptance.cwiseProduct(this->Irradiance[f]).mean();
     if (this->Settings.TwoSided)
@@ -1329,10 +1329,17 @@ bool RadiositySolver::Solve(const Progress& progress)
   }
   auto start = Clock::now();
   this->SolveStart = start;
-  double totalArea = 0.0, emitted = 0.0;
+  this->FaceArea.resize(k);
+  ParallelFor(k, [&](std::int64_t begin, std::int64_t end) {
+    for (Index f = begin; f < end; ++f)
+    {
+      this->FaceArea[f] = this->Mesh.Area(f);
+    }
+  }, this->Settings.ThreadCount);
+  double totalArea = 0.0, emitted = 0.0; // summed in face order: the same to the bit on any threads
   for (Index f = 0; f < k; ++f)
   {
-    const double area = this->Mesh.Area(f);
+    const double area = this->FaceArea[f];
     totalArea += area;
     emitted += area * this->Materials.Emission[f].mean();
   }

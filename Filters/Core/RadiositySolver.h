@@ -145,6 +145,8 @@ private:
   void PostProcess();
 
   const TriangleMesh& Mesh;
+  /// Each face's area, worked out once on all threads for the sums that need it.
+  LargeVector<double> FaceArea;
   const FaceClusterTree& Tree;
   const SurfaceMaterials& Materials;
   const RayCaster& Rays;
