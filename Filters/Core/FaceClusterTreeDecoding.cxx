@@ -344,17 +344,12 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
       tree.Roots.push_back(static_cast<Index>(i));
     }
   }
-  // As the builder wrote them: nothing to check node by node.
-  if (arrays.HasChecksum && HierarchyChecksum(arrays) == arrays.Checksum)
-  {
-    if (asWritten)
-    {
-      *asWritten = true;
-    }
-    return std::string();
-  }
+  // The structure is always checked: what it guards against is a crash, and anyone can write
+  // a checksum. The geometry's numbers are left unchecked where the checksum says the arrays are
+  // as the builder wrote them.
   std::string inconsistent = tree.Validate();
-  if (inconsistent.empty())
+  const bool matches = inconsistent.empty() && arrays.HasChecksum && HierarchyChecksum(arrays) == arrays.Checksum;
+  if (inconsistent.empty() && !matches)
   {
     inconsistent = CheckGeometry(tree, boxes);
   }
@@ -362,6 +357,10 @@ std::string DecodeFaceClusterTree(const FaceClusterTreeArrays& arrays, FaceClust
   {
     tree = FaceClusterTree();
     return "the hierarchy arrays are inconsistent: " + inconsistent;
+  }
+  if (asWritten)
+  {
+    *asWritten = matches;
   }
   return std::string();
 }

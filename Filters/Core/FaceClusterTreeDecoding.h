@@ -64,9 +64,11 @@ std::uint64_t HierarchyChecksum(const FaceClusterTreeArrays& arrays);
 /// negative area, a node's area, normal sum or centroid not its children's, axes that are not
 /// orthonormal, a box that does not contain its children's) and leaves `tree` empty.
 /// The checks run on all hardware threads; what they find does not depend on how many.
-/// Arrays whose checksum matches HierarchyChecksum are as the builder wrote them: the structure
-/// and geometry checks are left out (at 100k faces they took 7 ms of each solve); any edit of a
-/// value changes the checksum, and the arrays are checked in full.
+/// Arrays whose checksum matches HierarchyChecksum are as the builder wrote them: the geometry
+/// checks are left out (at 100k faces they took 7 ms of each solve); any edit of a value changes
+/// the checksum, and the arrays are checked in full. The structure is checked either way, so
+/// that no array, even one with a forged checksum, can make the code that uses the tree read
+/// out of bounds.
 /// With `keepAlive` (an owner of the memory `arrays` point to), a tree decoded ForSolving views
 /// the arrays instead of copying them (FaceClusterTreeArray.h), and holds keepAlive as long as
 /// it does; the arrays must not change meanwhile. `asWritten`, when given, says whether the

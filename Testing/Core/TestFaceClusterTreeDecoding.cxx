@@ -347,6 +347,22 @@ TEST(FaceClusterTreeDecodingChecksum, MatchesOnlyTheArraysAsWritten)
   flat.MergeCost[15000] += 1.0;
   ASSERT_EQ(DecodeFaceClusterTree(flat.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten), "");
   EXPECT_FALSE(asWritten);
+
+  // Anyone can write a checksum: one made for edited arrays hides a wrong number, never a wrong
+  // structure, which is what could make the tree's users read out of bounds.
+  Flat forged(tree);
+  forged.Topology[5 * 3 + 0] = 1; // leaf 3's parent below it
+  forged.Arrays.HasChecksum = true;
+  forged.Arrays.Checksum = HierarchyChecksum(forged.View());
+  EXPECT_TRUE(Has(DecodeFaceClusterTree(forged.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten),
+    "node 3 has an invalid parent 1"));
+  EXPECT_FALSE(asWritten);
+  forged = Flat(tree);
+  forged.Area[150] *= 1.5;
+  forged.Arrays.HasChecksum = true;
+  forged.Arrays.Checksum = HierarchyChecksum(forged.View());
+  EXPECT_EQ(DecodeFaceClusterTree(forged.View(), decoded, DecodedGeometry::ForSolving, nullptr, &asWritten), "");
+  EXPECT_TRUE(asWritten);
 }
 
 TEST_F(FaceClusterTreeDecoding, LeavesAreCheckedAgainstTheMesh)
