@@ -353,7 +353,7 @@ struct vtkVectorRadiositySolve::PreparedInput
   bool VolumeClustering = false;
   fcr::TriangleMesh Mesh;
   fcr::FaceClusterTree Tree;
-  bool TreeAsWritten = false; ///< its checksum matched: not checked node by node
+  bool TreeAsWritten = false; ///< its checksum matched: its geometry was not checked node by node
   // Not the Embree scene: a filter can outlive Embree's own state at the exit of pvbatch, and
   // releasing a scene then aborts (pthread_mutex_lock failed).
 };

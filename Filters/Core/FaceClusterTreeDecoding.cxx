@@ -195,27 +195,24 @@ std::uint64_t HierarchyChecksum(const FaceClusterTreeArrays& arrays)
 {
   struct Bytes
   {
-    const void* Data;
-    std::size_t Size;
-  };
-  const std::uint64_t header[3] = { static_cast<std::uint64_t>(arrays.Version), arrays.FaceCount, arrays.MeshChecksum };
-  const auto bytes = [](const auto& span) { return Bytes{ span.Data, span.Size * sizeof(*span.Data) }; };
-  const Bytes parts[] = { { header, sizeof header }, bytes(arrays.Topology), bytes(arrays.FaceOrder),
-    bytes(arrays.Area), bytes(arrays.NormalSum), bytes(arrays.Centroid), bytes(arrays.Box), bytes(arrays.MergeCost) };
-  constexpr std::size_t Block = std::size_t(1) << 20;
-  struct Piece
-  {
     const char* Data;
     std::size_t Size;
   };
-  std::vector<Piece> pieces;
+  const std::uint64_t header[3] = { static_cast<std::uint64_t>(arrays.Version), arrays.FaceCount, arrays.MeshChecksum };
+  const auto bytes = [](const auto& span) {
+    return Bytes{ reinterpret_cast<const char*>(span.Data), span.Size * sizeof(*span.Data) };
+  };
+  const Bytes parts[] = { { reinterpret_cast<const char*>(header), sizeof header }, bytes(arrays.Topology), bytes(arrays.FaceOrder),
+    bytes(arrays.Area), bytes(arrays.NormalSum), bytes(arrays.Centroid), bytes(arrays.Box), bytes(arrays.MergeCost) };
+  constexpr std::size_t Block = std::size_t(1) << 20;
+  std::vector<Bytes> pieces; // each part in blocks
   std::vector<std::uint64_t> lengths;
   for (const Bytes& part : parts)
   {
     lengths.push_back(part.Size);
     for (std::size_t offset = 0; offset < part.Size; offset += Block)
     {
-      pieces.push_back({ static_cast<const char*>(part.Data) + offset, std::min(Block, part.Size - offset) });
+      pieces.push_back({ part.Data + offset, std::min(Block, part.Size - offset) });
     }
   }
   std::vector<std::uint64_t> hashes(pieces.size() + lengths.size());

@@ -1329,13 +1329,7 @@ bool RadiositySolver::Solve(const Progress& progress)
   }
   auto start = Clock::now();
   this->SolveStart = start;
-  this->FaceArea.resize(k);
-  ParallelFor(k, [&](std::int64_t begin, std::int64_t end) {
-    for (Index f = begin; f < end; ++f)
-    {
-      this->FaceArea[f] = this->Mesh.Area(f);
-    }
-  }, this->Settings.ThreadCount);
+  this->FaceArea = FaceAreas(this->Mesh, this->Settings.ThreadCount);
   double totalArea = 0.0, emitted = 0.0; // summed in face order: the same to the bit on any threads
   for (Index f = 0; f < k; ++f)
   {
@@ -1347,7 +1341,7 @@ bool RadiositySolver::Solve(const Progress& progress)
   this->Stats.EmittedPower = sides * emitted;
   this->Threshold = this->Settings.Epsilon * this->Stats.EmittedPower;
   const int samples = std::clamp(this->Settings.SamplesPerLink, 1, LinkEstimator::MaximumSamples);
-  this->Hierarchy = std::make_unique<TransportElements>(this->Mesh, this->Tree, this->Materials,
+  this->Hierarchy = std::make_unique<TransportElements>(this->Mesh, this->Tree, this->Materials, this->FaceArea,
     this->Settings.MinimumAreaFraction * totalArea, this->Settings.TwoSided, samples, this->Settings.Seed);
   this->Estimator =
     std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed,

@@ -43,7 +43,7 @@ Vector3 PointOnTriangle(const Vector3& a, const Vector3& b, const Vector3& c, do
 } // namespace
 
 TransportElements::TransportElements(const TriangleMesh& mesh, const FaceClusterTree& tree,
-  const SurfaceMaterials& materials, double minimumArea, bool twoSided, int samplesPerElement, std::uint64_t seed)
+  const SurfaceMaterials& materials, const LargeVector<double>& faceArea, double minimumArea, bool twoSided, int samplesPerElement, std::uint64_t seed)
   : SamplesPerElement(std::max(1, samplesPerElement))
   , Mesh(mesh)
   , Tree(tree)
@@ -63,7 +63,7 @@ TransportElements::TransportElements(const TriangleMesh& mesh, const FaceCluster
     for (std::int64_t s = begin; s < end; ++s)
     {
       const Index f = this->Volumes.SolverFaces[s];
-      const double area = mesh.Area(f);
+      const double area = faceArea[f];
       this->CumulativeArea[s + 1] = area;
       this->CumulativeReflectedArea[s + 1] = area * materials.Reflectance[f];
       this->CumulativeEmittingArea[s + 1] = area * materials.Emission[f];

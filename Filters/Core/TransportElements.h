@@ -155,12 +155,12 @@ struct TransportElement
 class TransportElements
 {
 public:
-  /// `minimumArea`: faces and sub-faces no larger are not split. All referenced objects must
-  /// outlive this one.
+  /// `faceArea`: each face's area (FaceAreas), read only here. `minimumArea`: faces and
+  /// sub-faces no larger are not split. All other referenced objects must outlive this one.
   /// Every element gets `samplesPerElement` sample points when it is created (scrambled by
   /// `seed`), which all its links share.
   TransportElements(const TriangleMesh& mesh, const FaceClusterTree& tree, const SurfaceMaterials& materials,
-    double minimumArea, bool twoSided, int samplesPerElement = 16, std::uint64_t seed = 1);
+    const LargeVector<double>& faceArea, double minimumArea, bool twoSided, int samplesPerElement = 16, std::uint64_t seed = 1);
 
   Index Count() const { return static_cast<Index>(this->Elements.size()); }
   TransportElement& operator[](Index e) { return this->Elements[e]; }

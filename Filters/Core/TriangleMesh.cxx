@@ -1,5 +1,7 @@
 #include "TriangleMesh.h"
 
+#include "ParallelFor.h"
+
 // Header-only: the hash is inlined, nothing to link.
 #define XXH_INLINE_ALL
 #include <xxhash.h>
@@ -17,6 +19,18 @@ std::uint64_t MeshChecksum(const TriangleMesh& mesh)
   std::uint64_t hash = XXH3_64bits(counts, sizeof counts);
   hash = XXH3_64bits_withSeed(mesh.Triangles.data(), mesh.Triangles.size() * sizeof(Triangle), hash);
   return XXH3_64bits_withSeed(mesh.Points.data(), mesh.Points.size() * sizeof(Vector3), hash);
+}
+
+LargeVector<double> FaceAreas(const TriangleMesh& mesh, unsigned threads)
+{
+  LargeVector<double> areas(static_cast<std::size_t>(mesh.FaceCount()));
+  ParallelFor(mesh.FaceCount(), [&](std::int64_t begin, std::int64_t end) {
+    for (Index f = begin; f < end; ++f)
+    {
+      areas[f] = mesh.Area(f);
+    }
+  }, threads);
+  return areas;
 }
 
 } // namespace fcr

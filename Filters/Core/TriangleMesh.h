@@ -42,4 +42,7 @@ struct TriangleMesh
 /// A hierarchy built for one mesh is refused on a mesh with another checksum.
 std::uint64_t MeshChecksum(const TriangleMesh& mesh);
 
+/// Each face's area (TriangleMesh::Area), worked out on `threads` threads (0: all).
+LargeVector<double> FaceAreas(const TriangleMesh& mesh, unsigned threads = 0);
+
 } // namespace fcr

@@ -86,7 +86,7 @@ TEST(FormFactorClosure, ProbesFindWhetherTheSceneEnclosesAnElement)
   SolvedScene room(InsideOfCube(2)), plate(Grid(2));
   for (SolvedScene* scene : { &room, &plate })
   {
-    TransportElements elements(scene->Mesh, scene->Tree, scene->Materials, 0.0, false);
+    TransportElements elements(scene->Mesh, scene->Tree, scene->Materials, FaceAreas(scene->Mesh), 0.0, false);
     Index e = TransportElements::Root;
     while (elements[e].IsCluster())
     {
