@@ -103,8 +103,8 @@ public:
 
   ///@{
   /**
-   * Threads tracing paths; 0 uses one per core. The result is the same for any number.
-   * Default 0.
+   * Threads tracing paths, at most (they are oneTBB's pool, one per core); 0 uses all. The
+   * result is the same for any number. Default 0.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfThreads, int);

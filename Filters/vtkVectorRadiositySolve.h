@@ -243,8 +243,9 @@ public:
 
   ///@{
   /**
-   * Threads for link estimation, gathering and post-processing; 0 uses one per core. The
-   * result is the same for any number. Default 0.
+   * Threads for link estimation, gathering and post-processing, at most (they are oneTBB's
+   * pool, one per core, shared with Embree); 0 uses all. The result is the same for any number.
+   * Default 0.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, VTK_INT_MAX);
   vtkGetMacro(NumberOfThreads, int);

@@ -296,8 +296,8 @@
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Threads for link estimation, gathering and post-processing; 0 uses one per core. The result is
-          the same for any number of threads.
+          Threads for link estimation, gathering and post-processing, at most (they are oneTBB's pool,
+          one per core, shared with Embree); 0 uses all. The result is the same for any number of threads.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1999" panel_visibility="advanced">
@@ -603,7 +603,8 @@
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Threads tracing paths; 0 uses one per core. The result is the same for any number of threads.
+          Threads tracing paths, at most (they are oneTBB's pool, one per core); 0 uses all. The result is
+          the same for any number of threads.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1999" panel_visibility="advanced">

@@ -17,6 +17,7 @@ add_library(fcrCore STATIC
   MonteCarloReference.cxx
   MuseumScene.cxx
   OrientedBox.cxx
+  ParallelFor.cxx
   PebblePileScene.cxx
   PointTriangleFormFactor.cxx
   ProgressiveRadiosity.cxx
@@ -40,8 +41,10 @@ add_custom_command(
   COMMENT "Compiling in the Cornell box data")
 find_package(Threads REQUIRED)
 find_package(embree 3 REQUIRED)
+# oneTBB (libtbb-dev) runs ParallelFor's chunks on the thread pool Embree also builds on.
+find_package(TBB REQUIRED)
 # xxHash (libxxhash-dev) for the mesh checksum, header-only (XXH_INLINE_ALL): nothing to link.
 find_path(XXHASH_INCLUDE_DIR xxhash.h REQUIRED DOC "the xxHash header (Debian: libxxhash-dev)")
 target_include_directories(fcrCore PRIVATE "${XXHASH_INCLUDE_DIR}")
-target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore embree Threads::Threads)
+target_link_libraries(fcrCore PUBLIC Eigen3::Eigen PRIVATE OpenMeshCore embree TBB::tbb Threads::Threads)
 set_target_properties(fcrCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

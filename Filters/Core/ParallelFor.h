@@ -4,11 +4,14 @@
 ///
 /// For the per-face work of the hierarchy build, where every item is independent and writes
 /// only its own slots: the result is the same for any number of threads. The core stays free of
-/// VTK, so this is plain std::thread rather than vtkSMPTools.
+/// VTK, so the chunks run as tasks on oneTBB's thread pool (the one Embree builds its scenes
+/// on) rather than through vtkSMPTools. The chunks are ours, not TBB's, so each body sees the
+/// same ranges as before: only who runs them changed.
 
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -23,20 +26,18 @@ inline std::int64_t ThreadsFor(unsigned threads)
   return threads > 0 ? threads : std::max(1u, std::thread::hardware_concurrency());
 }
 
-/// Runs work(c) for c in [0, count) on count threads, c = 0 on the calling one.
+/// Runs work(c) once for each c in [0, count), as tasks on the shared thread pool (the calling
+/// thread takes part), and returns when all are done. An exception in one is rethrown here.
+///
+/// A thread pool and not a std::thread per chunk: the bunny box's solve at Epsilon 1e-2 calls
+/// this about 84 times, and with threads started and joined each time a 200k-item loop took
+/// 102 to 108 us on two threads against 65 to 91 us on one (40 to 53 us on the pool).
+void RunTasks(std::int64_t count, const std::function<void(std::int64_t)>& work);
+
 template <typename Work>
 void OnThreads(std::int64_t count, const Work& work)
 {
-  std::vector<std::thread> workers;
-  for (std::int64_t c = 1; c < count; ++c)
-  {
-    workers.emplace_back([&work, c]() { work(c); });
-  }
-  work(std::int64_t(0));
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+  RunTasks(count, [&work](std::int64_t c) { work(c); });
 }
 } // namespace detail
 
