@@ -323,6 +323,31 @@ void BuildElementsOutput(
   }
 }
 
+/// The hierarchy of a solve: decoded from the input's field arrays and checked against its
+/// mesh, or for VolumeCluster one root per face. False, with the reason, if it does not fit.
+template <typename Prepared, typename Stages>
+bool PrepareHierarchy(vtkPolyData* input, Prepared& prepared, Stages& stages, std::string& problem)
+{
+  if (prepared.VolumeClustering)
+  {
+    // HRVC builds its volume clusters over the faces themselves.
+    prepared.Tree = fcr::SingleFaceForest(prepared.Mesh);
+    stages.HierarchyDecode = stages.Lap();
+    return true;
+  }
+  const bool decoded = vtkFaceClusterHierarchyArrays::Decode(
+    input->GetFieldData(), prepared.Tree, problem, fcr::DecodedGeometry::ForSolving, &prepared.TreeAsWritten);
+  stages.HierarchyDecode = stages.Lap();
+  if (!decoded)
+  {
+    return false;
+  }
+  const bool fits = vtkFaceClusterHierarchyArrays::CheckForMesh(
+    input->GetFieldData(), prepared.Mesh, prepared.Tree, problem, prepared.TreeAsWritten);
+  stages.HierarchyMeshCheck = stages.Lap();
+  return fits;
+}
+
 /// One object the solve's geometry is read from, and its modification time.
 using GeometryPart = std::pair<const void*, vtkMTimeType>;
 
@@ -500,10 +525,11 @@ int vtkVectorRadiositySolve::RequestData(
   const std::vector<GeometryPart> geometry = GeometryParts(input);
   const bool reused =
     this->Prepared && this->Prepared->Geometry == geometry && this->Prepared->VolumeClustering == volumeClustering;
+  std::unique_ptr<PreparedInput> prepared; // made now, unless reused
   if (!reused)
   {
     this->Prepared.reset(); // freed before the next is made
-    auto prepared = std::make_unique<PreparedInput>();
+    prepared = std::make_unique<PreparedInput>();
     prepared->Geometry = geometry;
     prepared->VolumeClustering = volumeClustering;
     std::string problem;
@@ -513,32 +539,52 @@ int vtkVectorRadiositySolve::RequestData(
       return 0;
     }
     stages.Input = stages.Lap();
-    if (volumeClustering)
-    {
-      // HRVC builds its volume clusters over the faces themselves.
-      prepared->Tree = fcr::SingleFaceForest(prepared->Mesh);
-      stages.HierarchyDecode = stages.Lap();
-    }
-    else
-    {
-      fcr::FaceClusterTree& tree = prepared->Tree;
-      bool fits =
-        vtkFaceClusterHierarchyArrays::Decode(input->GetFieldData(), tree, problem, fcr::DecodedGeometry::ForSolving,
-          &prepared->TreeAsWritten);
-      stages.HierarchyDecode = stages.Lap();
-      if (fits)
+  }
+  const fcr::TriangleMesh& mesh = prepared ? prepared->Mesh : this->Prepared->Mesh;
+  // The ray scene needs only the mesh: Embree builds it on the thread pool while this thread
+  // decodes and checks the hierarchy and reads the materials, whose serial parts leave a core
+  // to it.
+  std::unique_ptr<const fcr::EmbreeRayCaster> rays;
+  std::string sceneProblem, hierarchyProblem;
+  fcr::SurfaceMaterials materials;
+  bool materialsRead = false;
+  fcr::RunAlongside(
+    [&]() {
+      try
       {
-        fits = vtkFaceClusterHierarchyArrays::CheckForMesh(
-          input->GetFieldData(), prepared->Mesh, tree, problem, prepared->TreeAsWritten);
-        stages.HierarchyMeshCheck = stages.Lap();
+        rays = std::make_unique<const fcr::EmbreeRayCaster>(mesh);
       }
-      if (!fits)
+      catch (const std::exception& e)
       {
-        vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh (" << problem << "). Apply "
-                      << "FaceClusterHierarchy to this mesh first, and solve its output.");
-        return 0;
+        sceneProblem = e.what();
       }
-    }
+    },
+    [&]() {
+      if (prepared && !PrepareHierarchy(input, *prepared, stages, hierarchyProblem))
+      {
+        return;
+      }
+      materialsRead = this->ReadMaterials(input, materials);
+      stages.Input += stages.Lap();
+    });
+  stages.RayScene = stages.Lap(); // what is left of the scene's build when the rest is done
+  if (!hierarchyProblem.empty())
+  {
+    vtkErrorMacro("The input's face cluster hierarchy does not fit its mesh ("
+      << hierarchyProblem << "). Apply FaceClusterHierarchy to this mesh first, and solve its output.");
+    return 0;
+  }
+  if (!materialsRead)
+  {
+    return 0;
+  }
+  if (!rays)
+  {
+    vtkErrorMacro("The radiosity solve failed: " << sceneProblem << ".");
+    return 0;
+  }
+  if (prepared)
+  {
     this->Prepared = std::move(prepared);
   }
   // Released at the end of this solve unless CacheSetup keeps it.
@@ -553,23 +599,14 @@ int vtkVectorRadiositySolve::RequestData(
       }
     }
   } release{ this };
-  const fcr::TriangleMesh& mesh = this->Prepared->Mesh;
   const fcr::FaceClusterTree& tree = this->Prepared->Tree;
-  fcr::SurfaceMaterials materials;
-  if (!this->ReadMaterials(input, materials))
-  {
-    return 0;
-  }
-  stages.Input += stages.Lap();
 
   const auto progress = ProgressTo(this);
   try
   {
-    const fcr::EmbreeRayCaster rays(mesh);
-    stages.RayScene = stages.Lap();
     fcr::RadiositySettings settings = this->Settings();
     settings.VolumeClustering = volumeClustering;
-    fcr::RadiositySolver solver(mesh, tree, materials, rays, settings);
+    fcr::RadiositySolver solver(mesh, tree, materials, *rays, settings);
     if (!solver.Solve(progress))
     {
       vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");

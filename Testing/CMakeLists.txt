@@ -17,6 +17,7 @@ add_executable(fcrCoreTests
   Core/TestMethodStability.cxx
   Core/TestMonteCarloReference.cxx
   Core/TestOrientedBox.cxx
+  Core/TestParallelFor.cxx
   Core/TestPebblePileScene.cxx
   Core/TestPointTriangleFormFactor.cxx
   Core/TestProgressiveRadiosity.cxx

@@ -3,6 +3,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
+#include <tbb/task_group.h>
+
+#include <exception>
 
 namespace fcr
 {
@@ -31,4 +34,24 @@ void RunTasks(std::int64_t count, const std::function<void(std::int64_t)>& work)
     tbb::simple_partitioner());
 }
 } // namespace detail
+
+void RunAlongside(const std::function<void()>& elsewhere, const std::function<void()>& here)
+{
+  tbb::task_group group;
+  group.run(elsewhere);
+  std::exception_ptr failed;
+  try
+  {
+    here();
+  }
+  catch (...)
+  {
+    failed = std::current_exception();
+  }
+  group.wait(); // rethrows what `elsewhere` threw
+  if (failed)
+  {
+    std::rethrow_exception(failed);
+  }
+}
 } // namespace fcr

@@ -41,6 +41,12 @@ void OnThreads(std::int64_t count, const Work& work)
 }
 } // namespace detail
 
+/// Runs `elsewhere` as a task on the shared thread pool while `here` runs on the calling thread
+/// (so that `here` may report to a GUI), and returns when both are done. Each may use
+/// ParallelFor or Embree's own threads: the pool shares its threads out between them. An
+/// exception from either is rethrown here, after both have ended.
+void RunAlongside(const std::function<void()>& elsewhere, const std::function<void()>& here);
+
 /// threads = 0: one per hardware thread.
 template <typename Body>
 void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::int64_t grain = 16384)
