@@ -7,6 +7,7 @@ add_executable(fcrCoreTests
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx
   Core/TestCubeSphere.cxx
+  Core/TestDirectionalIrradiance.cxx
   Core/TestDualGraph.cxx
   Core/TestEmbreeRayCaster.cxx
   Core/TestFaceClusterBuilder.cxx

@@ -33,6 +33,23 @@ struct DirectionalIrradiance
 
   DirectionalIrradiance() { this->Clear(); }
 
+  /// The same as *this = other (a class outside Used is zero in both), writing only the classes
+  /// either uses: the gather replaces every element's irradiance at every pass, and a whole
+  /// copy is 1 KB.
+  void Replace(const DirectionalIrradiance& other)
+  {
+    for (std::uint32_t stale = this->Used & ~other.Used; stale != 0; stale &= stale - 1)
+    {
+      this->Vectors[__builtin_ctz(stale)].setZero();
+    }
+    for (std::uint32_t used = other.Used; used != 0; used &= used - 1)
+    {
+      const int k = __builtin_ctz(used);
+      this->Vectors[k] = other.Vectors[k];
+    }
+    this->Used = other.Used;
+  }
+
   void Clear()
   {
     for (Eigen::Matrix3f& v : this->Vectors)

@@ -482,7 +482,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
             gathered.Add(r.NormalSum.normalized(), evenClosure / meanNormalLength);
           }
         }
-        r.Irradiance = gathered;
+        r.Irradiance.Replace(gathered);
         this->BoundSums[e] = bounds;
       }
     },
