@@ -323,31 +323,6 @@ void BuildElementsOutput(
   }
 }
 
-/// The hierarchy of a solve: decoded from the input's field arrays and checked against its
-/// mesh, or for VolumeCluster one root per face. False, with the reason, if it does not fit.
-template <typename Prepared, typename Stages>
-bool PrepareHierarchy(vtkPolyData* input, Prepared& prepared, Stages& stages, std::string& problem)
-{
-  if (prepared.VolumeClustering)
-  {
-    // HRVC builds its volume clusters over the faces themselves.
-    prepared.Tree = fcr::SingleFaceForest(prepared.Mesh);
-    stages.HierarchyDecode = stages.Lap();
-    return true;
-  }
-  const bool decoded = vtkFaceClusterHierarchyArrays::Decode(
-    input->GetFieldData(), prepared.Tree, problem, fcr::DecodedGeometry::ForSolving, &prepared.TreeAsWritten);
-  stages.HierarchyDecode = stages.Lap();
-  if (!decoded)
-  {
-    return false;
-  }
-  const bool fits = vtkFaceClusterHierarchyArrays::CheckForMesh(
-    input->GetFieldData(), prepared.Mesh, prepared.Tree, problem, prepared.TreeAsWritten);
-  stages.HierarchyMeshCheck = stages.Lap();
-  return fits;
-}
-
 /// One object the solve's geometry is read from, and its modification time.
 using GeometryPart = std::pair<const void*, vtkMTimeType>;
 
@@ -381,6 +356,30 @@ struct vtkVectorRadiositySolve::PreparedInput
   bool TreeAsWritten = false; ///< its checksum matched: its geometry was not checked node by node
   // Not the Embree scene: a filter can outlive Embree's own state at the exit of pvbatch, and
   // releasing a scene then aborts (pthread_mutex_lock failed).
+
+  /// The hierarchy of a solve of Mesh: decoded from the input's field arrays and checked against
+  /// the mesh, or for VolumeCluster one root per face. False, with the reason, if it does not fit.
+  bool PrepareHierarchy(vtkPolyData* input, FilterStages& stages, std::string& problem)
+  {
+    if (this->VolumeClustering)
+    {
+      // HRVC builds its volume clusters over the faces themselves.
+      this->Tree = fcr::SingleFaceForest(this->Mesh);
+      stages.HierarchyDecode = stages.Lap();
+      return true;
+    }
+    const bool decoded = vtkFaceClusterHierarchyArrays::Decode(
+      input->GetFieldData(), this->Tree, problem, fcr::DecodedGeometry::ForSolving, &this->TreeAsWritten);
+    stages.HierarchyDecode = stages.Lap();
+    if (!decoded)
+    {
+      return false;
+    }
+    const bool fits = vtkFaceClusterHierarchyArrays::CheckForMesh(
+      input->GetFieldData(), this->Mesh, this->Tree, problem, this->TreeAsWritten);
+    stages.HierarchyMeshCheck = stages.Lap();
+    return fits;
+  }
 };
 
 vtkVectorRadiositySolve::~vtkVectorRadiositySolve() = default;
@@ -560,7 +559,7 @@ int vtkVectorRadiositySolve::RequestData(
       }
     },
     [&]() {
-      if (prepared && !PrepareHierarchy(input, *prepared, stages, hierarchyProblem))
+      if (prepared && !prepared->PrepareHierarchy(input, stages, hierarchyProblem))
       {
         return;
       }

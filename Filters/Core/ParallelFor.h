@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <functional>
 #include <thread>
-#include <vector>
 
 namespace fcr
 {
@@ -33,12 +32,6 @@ inline std::int64_t ThreadsFor(unsigned threads)
 /// this about 84 times, and with threads started and joined each time a 200k-item loop took
 /// 102 to 108 us on two threads against 65 to 91 us on one (40 to 53 us on the pool).
 void RunTasks(std::int64_t count, const std::function<void(std::int64_t)>& work);
-
-template <typename Work>
-void OnThreads(std::int64_t count, const Work& work)
-{
-  RunTasks(count, [&work](std::int64_t c) { work(c); });
-}
 } // namespace detail
 
 /// Runs `elsewhere` as a task on the shared thread pool while `here` runs on the calling thread
@@ -58,7 +51,7 @@ void ParallelFor(std::int64_t n, const Body& body, unsigned threads = 0, std::in
     return;
   }
   const std::int64_t size = (n + chunks - 1) / chunks;
-  detail::OnThreads(chunks, [&](std::int64_t c) {
+  detail::RunTasks(chunks, [&](std::int64_t c) {
     const std::int64_t begin = c * size, end = std::min(n, begin + size);
     if (begin < end)
     {
@@ -83,7 +76,7 @@ void ParallelForEachItem(std::int64_t n, const Body& body, unsigned threads = 0)
     return;
   }
   std::atomic<std::int64_t> next(0);
-  detail::OnThreads(count, [&](std::int64_t) {
+  detail::RunTasks(count, [&](std::int64_t) {
     for (std::int64_t i = next.fetch_add(1); i < n; i = next.fetch_add(1))
     {
       body(i);

@@ -1288,7 +1288,7 @@ void RadiositySolver::PostProcess()
   {
     const TransportElement& leaf = elements[lit.Element];
     const Index f = leaf.Node;
-    const double area = this->Mesh.Area(f);
+    const double area = this->FaceArea[f];
     if (!(area > 0.0))
     {
       continue;
