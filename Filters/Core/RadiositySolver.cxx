@@ -157,9 +157,9 @@ bool RadiositySolver::WithinBudget(Index e, std::int64_t links)
   return this->Stats.BudgetReached == Budget::None;
 }
 
-bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
+bool RadiositySolver::OverThreshold(Index receiver, const TransportLink& link) const
 {
-  TransportElements& elements = *this->Hierarchy;
+  const TransportElements& elements = *this->Hierarchy;
   // With the closure, a dark source's link still decides its receiver's form factor sum,
   // which the closure then moves with the other links' light (FormFactorClosure.h).
   const double radiosity = this->Settings.FormFactorClosure
@@ -167,11 +167,17 @@ bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vec
     : this->SourceRadiosity(link.Source);
   const double error = radiosity * link.ErrorFactor;
   const double threshold = this->Threshold * (link.PartlyOccluded ? this->Settings.OccludedEpsilonFactor : 1.0);
-  const bool splitReceiver = elements.CanSplit(receiver), splitSource = elements.CanSplit(link.Source);
-  if (error <= threshold || (!splitReceiver && !splitSource))
+  return error > threshold && (elements.CanSplit(receiver) || elements.CanSplit(link.Source));
+}
+
+bool RadiositySolver::Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next)
+{
+  TransportElements& elements = *this->Hierarchy;
+  if (!this->OverThreshold(receiver, link))
   {
     return false;
   }
+  const bool splitReceiver = elements.CanSplit(receiver), splitSource = elements.CanSplit(link.Source);
   // Split the larger element; where it may not be split, the other.
   const bool receiverFirst = elements[receiver].Area >= elements[link.Source].Area;
   const Index opened = splitReceiver && (!splitSource || receiverFirst) ? receiver : link.Source;
@@ -247,30 +253,55 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   next.clear();
   const Index existing = elements.Count();
   this->Stats.LinksOverError = 0; // counted afresh: this pass decides the solution's links
-  this->CommittedLinks = 0;
+  std::vector<std::int64_t>& overBegin = this->LinksOverBegin;
+  overBegin.assign(static_cast<std::size_t>(existing) + 1, 0);
   for (Index e = 0; e < existing; ++e)
   {
-    this->CommittedLinks += static_cast<std::int64_t>(elements[e].Links.size());
+    overBegin[e + 1] = overBegin[e] + static_cast<std::int64_t>(elements[e].Links.size());
   }
+  this->CommittedLinks = overBegin[existing];
+  // Which links are over their threshold, in parallel: the test reads only the existing
+  // elements' light, areas and kinds, which the pass in order below does not change (opening an
+  // element only appends its children), so that pass looks only at these. Deciding every link
+  // in order, most of them kept, made the museum's link refinement 8% longer (100k and 1M faces).
+  std::vector<std::uint8_t>& over = this->LinksOver;
+  over.resize(static_cast<std::size_t>(overBegin[existing]));
+  ParallelForBlocks(
+    existing, 64,
+    [&](std::int64_t first, std::int64_t last) {
+      for (Index e = first; e < last; ++e)
+      {
+        const std::vector<TransportLink>& links = elements[e].Links;
+        for (std::size_t i = 0; i < links.size(); ++i)
+        {
+          over[overBegin[e] + i] = this->OverThreshold(e, links[i]) ? 1 : 0;
+        }
+      }
+    },
+    overBegin[existing] < 16384 ? 1u : this->Settings.ThreadCount); // few links: not worth a thread
   for (Index e = 0; e < existing; ++e)
   {
     // The links kept stay in place, in their order (refinement only appends elements, which
     // leaves this one where it is); each pass rebuilding every list had allocated them all anew.
     std::vector<TransportLink>& links = elements[e].Links;
-    std::size_t kept = 0;
-    for (std::size_t i = 0; i < links.size(); ++i)
+    const std::uint8_t* linkOver = over.data() + overBegin[e];
+    if (std::find(linkOver, linkOver + links.size(), std::uint8_t(1)) != linkOver + links.size())
     {
-      const TransportLink link = links[i];
-      if (this->Decide(e, link, next))
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < links.size(); ++i)
       {
-        ++splits;
+        const TransportLink link = links[i];
+        if (linkOver[i] && this->Decide(e, link, next))
+        {
+          ++splits;
+        }
+        else
+        {
+          links[kept++] = link;
+        }
       }
-      else
-      {
-        links[kept++] = link;
-      }
+      links.resize(kept);
     }
-    links.resize(kept);
     if (elements[e].SelfLinkOpen)
     {
       splits += this->DecideSelf(e, next);

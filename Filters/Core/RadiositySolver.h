@@ -73,6 +73,10 @@ private:
   double SourceRadiosity(Index e) const;
   /// Re-examines every link against the current radiosities; returns how many were split.
   std::int64_t Refine(const Progress& progress);
+  /// Whether one link of the receiver's carries more error than the threshold allows and one of
+  /// its ends can be split: the test Decide starts with, reading only the two elements' light,
+  /// areas and kinds (which refinement leaves as they are for the elements it finds).
+  bool OverThreshold(Index receiver, const TransportLink& link) const;
   /// Whether one link of the receiver's is split (the new pairs added to `next`); false: the
   /// caller keeps it.
   bool Decide(Index receiver, const TransportLink& link, std::vector<Pending>& next);
@@ -170,6 +174,10 @@ private:
   /// Refine's generations of new links and their estimates, kept from pass to pass so that
   /// each pass reuses the memory of the last.
   std::vector<Pending> NextLinks, CurrentLinks;
+  /// Refine: per existing element, where its links' flags begin in LinksOver, and per link
+  /// whether it is OverThreshold (worked out in parallel before the serial pass in order).
+  std::vector<std::int64_t> LinksOverBegin;
+  std::vector<std::uint8_t> LinksOver;
   /// CloseSources: what each sent link adds to its source's sums, worked out in parallel and
   /// then added up in the serial order (so the sums are those of one thread, to the bit).
   struct SentShare
