@@ -290,7 +290,8 @@ def recorded(method_name, method, mesh_path, settings, args):
 def interleaved_growth(method, meshes, small, large, settings, args):
     """The growth of FaceCluster's solve phases from `small` to `large`, measured side by side:
     --interleaved-rounds rounds of one child solve at each size in turn, so that the machine's
-    drift between measurements minutes apart (7% here) falls on both alike. Prints each round's
+    drift between measurements minutes apart (7% here) falls on both alike; every other round
+    the large size first, so that a drift within a round does not lean one way. Prints each round's
     ratio and their median, and the same without the post-processing (the one phase that visits
     every face: the hierarchical solution alone); returns the median (None when a solve failed)."""
     paths = {}
@@ -303,7 +304,7 @@ def interleaved_growth(method, meshes, small, large, settings, args):
     kept = {small: [], large: []}  # every round's answers, for the phases' growth below
     for round_ in range(args.interleaved_rounds):
         answers = {}
-        for size in (small, large):
+        for size in (small, large) if round_ % 2 == 0 else (large, small):
             answers[size] = in_child(["--child-solve", paths[size], str(method), json.dumps(settings)], args.limit)
             solve = phase_sums(answers[size])["solve_seconds"] if isinstance(answers[size], dict) else None
             if solve is None:
