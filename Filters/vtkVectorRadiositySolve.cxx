@@ -38,6 +38,7 @@
 #include <functional>
 #include <initializer_list>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -347,6 +348,35 @@ std::vector<GeometryPart> GeometryParts(vtkPolyData* input)
 
 } // namespace
 
+namespace
+{
+/// The solver's ray caster while Embree builds the scene: the solver is prepared meanwhile (it
+/// casts no ray before Solve), and every query goes to the scene once it is there.
+class SceneOnceBuilt final : public fcr::RayCaster
+{
+public:
+  const fcr::RayCaster* Scene = nullptr;
+
+  bool Occluded(const fcr::Vector3& from, const fcr::Vector3& to, double margin) const override
+  {
+    return this->Scene->Occluded(from, to, margin);
+  }
+  void OccludedSegments(
+    int count, const fcr::Vector3* from, const fcr::Vector3* to, bool* occluded, double margin) const override
+  {
+    this->Scene->OccludedSegments(count, from, to, occluded, margin);
+  }
+  void ClosestHits(int count, const fcr::Vector3* origins, const fcr::Vector3* directions, fcr::RayHit* hits) const override
+  {
+    this->Scene->ClosestHits(count, origins, directions, hits);
+  }
+  fcr::RayHit ClosestHit(const fcr::Vector3& origin, const fcr::Vector3& direction, fcr::Index ignore, double far) const override
+  {
+    return this->Scene->ClosestHit(origin, direction, ignore, far);
+  }
+};
+}
+
 struct vtkVectorRadiositySolve::PreparedInput
 {
   std::vector<GeometryPart> Geometry; ///< what it was made from (GeometryParts)
@@ -540,13 +570,30 @@ int vtkVectorRadiositySolve::RequestData(
     stages.Input = stages.Lap();
   }
   const fcr::TriangleMesh& mesh = prepared ? prepared->Mesh : this->Prepared->Mesh;
+  // Released at the end of this solve unless CacheSetup keeps it (after the solver, made
+  // below, which refers to its hierarchy).
+  struct Release
+  {
+    vtkVectorRadiositySolve* Filter;
+    ~Release()
+    {
+      if (!this->Filter->CacheSetup)
+      {
+        this->Filter->Prepared.reset();
+      }
+    }
+  } release{ this };
   // The ray scene needs only the mesh: Embree builds it on the thread pool while this thread
-  // decodes and checks the hierarchy and reads the materials, whose serial parts leave a core
-  // to it.
+  // decodes and checks the hierarchy, reads the materials and prepares the solver (all of its
+  // setup that casts no ray), whose serial parts leave a core to it.
   std::unique_ptr<const fcr::EmbreeRayCaster> rays;
-  std::string sceneProblem, hierarchyProblem;
+  SceneOnceBuilt scene;
+  std::string sceneProblem, hierarchyProblem, solverProblem;
   fcr::SurfaceMaterials materials;
   bool materialsRead = false;
+  fcr::RadiositySettings settings = this->Settings();
+  settings.VolumeClustering = volumeClustering;
+  std::optional<fcr::RadiositySolver> solver;
   fcr::RunAlongside(
     [&]() {
       try
@@ -565,6 +612,21 @@ int vtkVectorRadiositySolve::RequestData(
       }
       materialsRead = this->ReadMaterials(input, materials);
       stages.Input += stages.Lap();
+      if (!materialsRead)
+      {
+        return;
+      }
+      try
+      {
+        solver.emplace(mesh, (prepared ? *prepared : *this->Prepared).Tree, materials, scene, settings);
+        solver->Prepare();
+      }
+      catch (const std::exception& e)
+      {
+        solverProblem = e.what();
+        solver.reset();
+      }
+      stages.Lap(); // the solver's setup, timed inside it
     });
   stages.RayScene = stages.Lap(); // what is left of the scene's build when the rest is done
   if (!hierarchyProblem.empty())
@@ -577,36 +639,21 @@ int vtkVectorRadiositySolve::RequestData(
   {
     return 0;
   }
-  if (!rays)
+  if (!rays || !solver)
   {
-    vtkErrorMacro("The radiosity solve failed: " << sceneProblem << ".");
+    vtkErrorMacro("The radiosity solve failed: " << (rays ? solverProblem : sceneProblem) << ".");
     return 0;
   }
+  scene.Scene = rays.get();
   if (prepared)
   {
     this->Prepared = std::move(prepared);
   }
-  // Released at the end of this solve unless CacheSetup keeps it.
-  struct Release
-  {
-    vtkVectorRadiositySolve* Filter;
-    ~Release()
-    {
-      if (!this->Filter->CacheSetup)
-      {
-        this->Filter->Prepared.reset();
-      }
-    }
-  } release{ this };
-  const fcr::FaceClusterTree& tree = this->Prepared->Tree;
 
   const auto progress = ProgressTo(this);
   try
   {
-    fcr::RadiositySettings settings = this->Settings();
-    settings.VolumeClustering = volumeClustering;
-    fcr::RadiositySolver solver(mesh, tree, materials, *rays, settings);
-    if (!solver.Solve(progress))
+    if (!solver->Solve(progress))
     {
       vtkWarningMacro("The radiosity solve was aborted; the outputs are empty.");
       output->Initialize();
@@ -614,15 +661,15 @@ int vtkVectorRadiositySolve::RequestData(
     }
     stages.Lap(); // the solver's phases, timed inside it
     vtkCellData* cd = output->GetCellData();
-    cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver.Radiosity));
-    cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver.Irradiance));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityArrayName(), solver->Radiosity));
+    cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceArrayName(), solver->Irradiance));
     if (this->TwoSided)
     {
-      cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityBackArrayName(), solver.RadiosityBack));
-      cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceBackArrayName(), solver.IrradianceBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityBackArrayName(), solver->RadiosityBack));
+      cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceBackArrayName(), solver->IrradianceBack));
     }
     // The ray-casting scene is built here, not by the solver; count it as setup.
-    fcr::RadiosityStatistics s = solver.Statistics();
+    fcr::RadiosityStatistics s = solver->Statistics();
     s.SetupSeconds += stages.RayScene;
     if (s.BudgetReached != fcr::Budget::None)
     {
@@ -638,11 +685,11 @@ int vtkVectorRadiositySolve::RequestData(
                                                << s.EpsilonReached << "). The result is complete and consistent, but "
                                                << "coarser than asked; raise the budget for more detail.");
     }
-    AddSubFaceArrays(solver, output->GetFieldData());
+    AddSubFaceArrays(*solver, output->GetFieldData());
     stages.Output = stages.Lap();
     if (this->GenerateElementOutput)
     {
-      BuildElementsOutput(solver, mesh, settings.ThreadCount, elementsOutput);
+      BuildElementsOutput(*solver, mesh, settings.ThreadCount, elementsOutput);
     }
     stages.ElementOutput = stages.Lap();
     AddStatistics(s, this->Method, output->GetFieldData());

@@ -1348,18 +1348,19 @@ void RadiositySolver::PostProcess()
     this->Stats.EmittedPower > 0.0 ? std::abs(absorbed - this->Stats.EmittedPower) / this->Stats.EmittedPower : 0.0;
 }
 
-bool RadiositySolver::Solve(const Progress& progress)
+void RadiositySolver::Prepare()
 {
+  this->PrepareDone = true;
   this->Stats = RadiosityStatistics();
   const Index k = this->Mesh.FaceCount();
   this->Stats.HierarchyNodesPresent = this->Tree.NodeCount();
-  if (k == 0 || this->Tree.Roots.empty())
+  this->NothingToSolve = k == 0 || this->Tree.Roots.empty();
+  if (this->NothingToSolve)
   {
     this->Stats.Converged = true;
-    return true;
+    return;
   }
-  auto start = Clock::now();
-  this->SolveStart = start;
+  const auto start = Clock::now();
   this->FaceArea = FaceAreas(this->Mesh, this->Settings.ThreadCount);
   double totalArea = 0.0, emitted = 0.0; // summed in face order: the same to the bit on any threads
   for (Index f = 0; f < k; ++f)
@@ -1377,8 +1378,25 @@ bool RadiositySolver::Solve(const Progress& progress)
   this->Estimator =
     std::make_unique<LinkEstimator>(*this->Hierarchy, this->Rays, samples, this->Settings.Mode, this->Settings.Seed,
       this->Settings.VolumeClustering);
-  TransportElements& elements = *this->Hierarchy;
   this->PushPullAll();
+  this->Stats.SetupSeconds = SecondsSince(start);
+}
+
+bool RadiositySolver::Solve(const Progress& progress)
+{
+  if (!this->PrepareDone)
+  {
+    this->Prepare();
+  }
+  this->PrepareDone = false; // a second Solve prepares afresh
+  if (this->NothingToSolve)
+  {
+    return true;
+  }
+  auto start = Clock::now();
+  // TimeLimit counts from the start of the setup, as if Prepare had run just now.
+  this->SolveStart = start - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(this->Stats.SetupSeconds));
+  TransportElements& elements = *this->Hierarchy;
   if (elements[TransportElements::Root].IsCluster())
   {
     const SelfLinkEstimate self = this->Estimator->SelfLink(TransportElements::Root);
@@ -1387,7 +1405,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     elements[TransportElements::Root].SelfErrorFactor = self.ErrorFactor;
     elements[TransportElements::Root].SelfLinkOpen = true;
   }
-  this->Stats.SetupSeconds = SecondsSince(start);
+  this->Stats.SetupSeconds += SecondsSince(start);
 
   double reported = 0.0;
   auto report = [&](double fraction) {

@@ -40,6 +40,11 @@ public:
     const RayCaster& rays, const RadiositySettings& settings);
   ~RadiositySolver();
 
+  /// The part of the solve's setup that casts no rays (the faces' areas, the transport elements,
+  /// the first push-pull), so that a caller can do it while its ray caster is still being built
+  /// (vtkVectorRadiositySolve builds its Embree scene meanwhile); no ray may be cast before
+  /// Solve. Solve does it itself when it has not been done. Its time counts in SetupSeconds.
+  void Prepare();
   /// Returns false when aborted (the results are then left empty).
   bool Solve(const Progress& progress = {});
 
@@ -193,6 +198,8 @@ private:
   /// Links in the elements plus links waiting to be estimated (for the link budget).
   std::int64_t CommittedLinks = 0;
   std::chrono::steady_clock::time_point SolveStart;
+  bool PrepareDone = false;
+  bool NothingToSolve = false; ///< Prepare found no faces or no hierarchy
 };
 
 } // namespace fcr

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -292,6 +293,73 @@ TEST(RadiositySolver, ResultDoesNotDependOnTheThreadCount)
   {
     ASSERT_EQ(one[f], two[f]) << "face " << f;
     ASSERT_EQ(one[f], three[f]) << "face " << f;
+  }
+}
+
+namespace
+{
+/// Counts the queries it forwards, and fails the test on any made while `Closed`.
+class CountingCaster final : public RayCaster
+{
+public:
+  explicit CountingCaster(const RayCaster& rays) : Rays(rays) {}
+  const RayCaster& Rays;
+  bool Closed = true;
+  mutable std::atomic<std::int64_t> Queries{ 0 };
+
+  void Query() const
+  {
+    EXPECT_FALSE(this->Closed) << "a ray cast before Solve";
+    ++this->Queries;
+  }
+  bool Occluded(const Vector3& from, const Vector3& to, double margin) const override
+  {
+    this->Query();
+    return this->Rays.Occluded(from, to, margin);
+  }
+  void OccludedSegments(int count, const Vector3* from, const Vector3* to, bool* occluded, double margin) const override
+  {
+    this->Query();
+    this->Rays.OccludedSegments(count, from, to, occluded, margin);
+  }
+  void ClosestHits(int count, const Vector3* origins, const Vector3* directions, RayHit* hits) const override
+  {
+    this->Query();
+    this->Rays.ClosestHits(count, origins, directions, hits);
+  }
+  RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore, double far) const override
+  {
+    this->Query();
+    return this->Rays.ClosestHit(origin, direction, ignore, far);
+  }
+};
+}
+
+TEST(RadiositySolver, PrepareCastsNoRayAndSolvesAsSolveAlone)
+{
+  // vtkVectorRadiositySolve prepares the solver while Embree is still building the scene.
+  SolvedScene scene = Room(6);
+  const RadiositySettings settings = WithEpsilon(1e-4);
+  const LargeVector<Vector3> alone = scene.Solve(settings).Radiosity;
+  CountingCaster caster(*scene.Rays);
+  RadiositySolver solver(scene.Mesh, scene.Tree, scene.Materials, caster, settings);
+  solver.Prepare();
+  EXPECT_EQ(caster.Queries.load(), 0);
+  EXPECT_GT(solver.Statistics().SetupSeconds, 0.0);
+  caster.Closed = false;
+  ASSERT_TRUE(solver.Solve());
+  EXPECT_GT(caster.Queries.load(), 1000);
+  EXPECT_GT(solver.Statistics().SetupSeconds, 0.0);
+  ASSERT_EQ(solver.Radiosity.size(), alone.size());
+  for (std::size_t f = 0; f < alone.size(); ++f)
+  {
+    ASSERT_EQ(solver.Radiosity[f], alone[f]) << "face " << f;
+  }
+  // A second Solve prepares afresh and gives the same again.
+  ASSERT_TRUE(solver.Solve());
+  for (std::size_t f = 0; f < alone.size(); ++f)
+  {
+    ASSERT_EQ(solver.Radiosity[f], alone[f]) << "face " << f;
   }
 }
 
