@@ -346,10 +346,6 @@ std::vector<GeometryPart> GeometryParts(vtkPolyData* input)
   return parts;
 }
 
-} // namespace
-
-namespace
-{
 /// The solver's ray caster while Embree builds the scene: the solver is prepared meanwhile (it
 /// casts no ray before Solve), and every query goes to the scene once it is there.
 class SceneOnceBuilt final : public fcr::RayCaster
@@ -375,7 +371,8 @@ public:
     return this->Scene->ClosestHit(origin, direction, ignore, far);
   }
 };
-}
+
+} // namespace
 
 struct vtkVectorRadiositySolve::PreparedInput
 {

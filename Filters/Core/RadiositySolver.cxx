@@ -1354,8 +1354,7 @@ void RadiositySolver::Prepare()
   this->Stats = RadiosityStatistics();
   const Index k = this->Mesh.FaceCount();
   this->Stats.HierarchyNodesPresent = this->Tree.NodeCount();
-  this->NothingToSolve = k == 0 || this->Tree.Roots.empty();
-  if (this->NothingToSolve)
+  if (this->NothingToSolve())
   {
     this->Stats.Converged = true;
     return;
@@ -1389,7 +1388,7 @@ bool RadiositySolver::Solve(const Progress& progress)
     this->Prepare();
   }
   this->PrepareDone = false; // a second Solve prepares afresh
-  if (this->NothingToSolve)
+  if (this->NothingToSolve())
   {
     return true;
   }

@@ -199,7 +199,8 @@ private:
   std::int64_t CommittedLinks = 0;
   std::chrono::steady_clock::time_point SolveStart;
   bool PrepareDone = false;
-  bool NothingToSolve = false; ///< Prepare found no faces or no hierarchy
+  /// No faces or no hierarchy: Prepare and Solve have nothing to do.
+  bool NothingToSolve() const { return this->Mesh.FaceCount() == 0 || this->Tree.Roots.empty(); }
 };
 
 } // namespace fcr
