@@ -1045,19 +1045,14 @@ Vector3 RadiositySolver::ReflectionWeight(const TransportLink& link) const
   }
   // The kernel-weighted mean of the shares' radiosity over their plain mean (the shares are
   // kept divided by it), as EmissionWeight; at most the share count (all at one sample).
-  const std::array<Eigen::Vector3f, SourceKernelShares>& relative = s.RelativeReflection;
-  Eigen::Vector3f seen = Eigen::Vector3f::Zero();
-  float kernels = 0.0f;
-  for (int i = 0; i < SourceKernelShares; ++i)
-  {
-    const float kernel = link.SourceKernels[i];
-    seen += kernel * relative[i];
-    kernels += kernel;
-  }
+  const Eigen::Matrix<float, SourceKernelShares, 1> kernel =
+    Eigen::Map<const Eigen::Matrix<std::uint8_t, SourceKernelShares, 1>>(link.SourceKernels.data()).cast<float>();
+  const float kernels = kernel.sum(); // whole numbers: exact in any order
   if (!(kernels > 0.0f))
   {
     return Vector3::Ones();
   }
+  const Eigen::Vector3f seen = s.RelativeReflection.transpose() * kernel;
   return (seen / kernels).cwiseMin(static_cast<float>(SourceKernelShares)).cast<double>();
 }
 
@@ -1152,7 +1147,7 @@ void RadiositySolver::SampleReflectedRadiosity()
         {
           for (int c = 0; c < 3; ++c)
           {
-            element.RelativeReflection[i][c] = counts[i] == 0 ? 0.0f : mean[c] > 0.0f ? sums[i][c] / mean[c] : 1.0f;
+            element.RelativeReflection(i, c) = counts[i] == 0 ? 0.0f : mean[c] > 0.0f ? sums[i][c] / mean[c] : 1.0f;
           }
         }
         element.UnevenReflection = true;

@@ -123,8 +123,12 @@ struct TransportElement
   /// Opened clusters whose samples lie in more than one element below them: the reflected
   /// radiosity there, per share of the samples (SourceKernelShares), over the shares' mean
   /// (RadiositySolver::SampleReflectedRadiosity; beside Power, which the gather reads too).
+  /// Row i is share i; a column holds one colour channel's shares together, so that the
+  /// kernel-weighted sum over them is three dot products of 16 floats (RadiositySolver::
+  /// ReflectionWeight runs once per link and pass, twice at a million faces, where every source
+  /// is a cluster).
   bool UnevenReflection = false;
-  std::array<Eigen::Vector3f, SourceKernelShares> RelativeReflection;
+  Eigen::Matrix<float, SourceKernelShares, 3> RelativeReflection;
   /// Scalar power sum A B per channel, for the error estimates.
   Vector3 ScalarPower = Vector3::Zero();
   /// Form factor closure (FormFactorClosure.h), leaves only: ClosureFactor, the factor by which
