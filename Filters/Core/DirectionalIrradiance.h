@@ -26,22 +26,25 @@ struct DirectionalIrradiance
 {
   static constexpr int Classes = 27;
   /// Per class, one irradiance vector per colour channel (the columns). In Scalar transfer
-  /// mode, row 0 of class 0 holds the scalar irradiance per channel.
+  /// mode, row 0 of class 0 holds the scalar irradiance per channel. Only the classes in Used
+  /// hold values (read them through Used, Class or Touch); the others are left unwritten, so
+  /// that making, copying and clearing cost what the classes in use do, not 1 KB: the gather,
+  /// push-pull and the closures' walks make or copy one per element and pass.
   std::array<Eigen::Matrix3f, Classes> Vectors;
-  /// Bit k set: class k may be non-zero (most elements see light from a few classes only).
+  /// Bit k set: class k holds a value (most elements see light from a few classes only).
   std::uint32_t Used = 0;
 
-  DirectionalIrradiance() { this->Clear(); }
+  DirectionalIrradiance() = default;
+  DirectionalIrradiance(const DirectionalIrradiance& other) { this->Replace(other); }
+  DirectionalIrradiance& operator=(const DirectionalIrradiance& other)
+  {
+    this->Replace(other);
+    return *this;
+  }
 
-  /// The same as *this = other (a class outside Used is zero in both), writing only the classes
-  /// either uses: the gather replaces every element's irradiance at every pass, and a whole
-  /// copy is 1 KB.
+  /// The same as *this = other, writing only the classes other uses.
   void Replace(const DirectionalIrradiance& other)
   {
-    for (std::uint32_t stale = this->Used & ~other.Used; stale != 0; stale &= stale - 1)
-    {
-      this->Vectors[__builtin_ctz(stale)].setZero();
-    }
     for (std::uint32_t used = other.Used; used != 0; used &= used - 1)
     {
       const int k = __builtin_ctz(used);
@@ -50,13 +53,24 @@ struct DirectionalIrradiance
     this->Used = other.Used;
   }
 
-  void Clear()
+  void Clear() { this->Used = 0; }
+
+  /// Class k, zero when not in use.
+  Eigen::Matrix3f Class(int k) const
   {
-    for (Eigen::Matrix3f& v : this->Vectors)
+    return (this->Used >> k) & 1u ? this->Vectors[k] : Eigen::Matrix3f::Zero();
+  }
+
+  /// Class k to add to: set to zero and marked used the first time.
+  Eigen::Matrix3f& Touch(int k)
+  {
+    const std::uint32_t bit = std::uint32_t(1) << k;
+    if (!(this->Used & bit))
     {
-      v.setZero();
+      this->Vectors[k].setZero();
+      this->Used |= bit;
     }
-    this->Used = 0;
+    return this->Vectors[k];
   }
 
   /// The class of light arriving along `towardSource`.
@@ -77,9 +91,7 @@ struct DirectionalIrradiance
   /// Adds the irradiance vector direction * amount[c] for each channel c.
   void Add(const Vector3& direction, const Vector3& amount)
   {
-    const int k = ClassOf(direction);
-    this->Vectors[k] += (direction * amount.transpose()).cast<float>();
-    this->Used |= std::uint32_t(1) << k;
+    this->Touch(ClassOf(direction)) += (direction * amount.transpose()).cast<float>();
   }
 
   /// What a surface of unit normal n receives, per channel: sum over classes of max(n . E, 0).
@@ -110,9 +122,8 @@ struct DirectionalIrradiance
     for (std::uint32_t used = other.Used; used != 0; used &= used - 1)
     {
       const int k = __builtin_ctz(used);
-      this->Vectors[k] += other.Vectors[k];
+      this->Touch(k) += other.Vectors[k]; // zero plus the value, as before the lazy classes (-0 too)
     }
-    this->Used |= other.Used;
     return *this;
   }
 };

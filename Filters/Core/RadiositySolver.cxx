@@ -420,11 +420,10 @@ void RadiositySolver::Gather(bool unitRadiosity)
             // Transport[0] is the form factor; row 0 carries the scalar irradiance.
             if (s.Area > 0.0)
             {
-              gathered.Used |= 1u;
               const Vector3 emitted = s.Area * s.Emission;
               const Vector3 power =
                 unitRadiosity ? Vector3(Vector3::Constant(s.Area)) : weighed(link, s.ScalarPower - emitted, emitted);
-              gathered.Vectors[0].row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
+              gathered.Touch(0).row(0) += ((link.Transport[0] / s.Area) * power.transpose()).cast<float>();
               if (r.Area > 0.0)
               {
                 bound(link.ErrorFactor / r.Area, unitRadiosity ? Vector3(Vector3::Ones()) : Vector3(s.ScalarPower / s.Area));
@@ -490,8 +489,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           bound(selfFormFactor, radiosity); // the whole self transfer is an estimate
           if (scalar)
           {
-            gathered.Used |= 1u;
-            gathered.Vectors[0].row(0) += (selfFormFactor * radiosity.transpose()).cast<float>();
+            gathered.Touch(0).row(0) += (selfFormFactor * radiosity.transpose()).cast<float>();
           }
           else if (meanNormalLength > 0.05)
           {
@@ -505,8 +503,7 @@ void RadiositySolver::Gather(bool unitRadiosity)
           const double meanNormalLength = r.NormalSum.norm() / r.Area;
           if (scalar)
           {
-            gathered.Used |= 1u;
-            gathered.Vectors[0].row(0) += evenClosure.transpose().cast<float>();
+            gathered.Touch(0).row(0) += evenClosure.transpose().cast<float>();
           }
           else if (meanNormalLength > 0.05)
           {
@@ -550,7 +547,7 @@ void RadiositySolver::CloseFormFactors()
         return;
       }
       const double length = element.NormalSum.norm();
-      const double sum = scalar ? total.Vectors[0](0, 0)
+      const double sum = scalar ? total.Class(0)(0, 0)
         : length > 0.0          ? total.Received(element.NormalSum / length)[0]
                                 : 0.0;
       found.push_back({ e, sum, bounds });
@@ -959,7 +956,7 @@ std::int64_t RadiositySolver::PushPull(Index e, const DirectionalIrradiance& abo
     Vector3 h = Vector3::Zero();
     if (this->Settings.Mode == TransferMode::Scalar)
     {
-      h = (total.Vectors[0].row(0).transpose().cast<double>() + element.ClosureIrradiance).cwiseMax(0.0);
+      h = (total.Class(0).row(0).transpose().cast<double>() + element.ClosureIrradiance).cwiseMax(0.0);
     }
     else if (element.Area > 0.0)
     {
@@ -1233,7 +1230,7 @@ void RadiositySolver::PostProcess()
     {
       if (scalar)
       {
-        classes[written++] = total.Vectors[0];
+        classes[written++] = total.Class(0);
       }
       else
       {
