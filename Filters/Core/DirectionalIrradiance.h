@@ -28,7 +28,7 @@ struct DirectionalIrradiance
   /// Per class, one irradiance vector per colour channel (the columns). In Scalar transfer
   /// mode, row 0 of class 0 holds the scalar irradiance per channel. Only the classes in Used
   /// hold values (read them through Used, Class or Touch); the others are left unwritten, so
-  /// that making, copying and clearing cost what the classes in use do, not 1 KB: the gather,
+  /// that making, copying and replacing cost what the classes in use do, not 1 KB: the gather,
   /// push-pull and the closures' walks make or copy one per element and pass.
   std::array<Eigen::Matrix3f, Classes> Vectors;
   /// Bit k set: class k holds a value (most elements see light from a few classes only).
@@ -52,8 +52,6 @@ struct DirectionalIrradiance
     }
     this->Used = other.Used;
   }
-
-  void Clear() { this->Used = 0; }
 
   /// Class k, zero when not in use.
   Eigen::Matrix3f Class(int k) const

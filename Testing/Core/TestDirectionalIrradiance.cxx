@@ -153,7 +153,7 @@ TEST(DirectionalIrradiance, TouchStartsFromZero)
   EXPECT_EQ(d.Used, 1u);
   EXPECT_EQ(d.Class(0)(0, 1), 3.0f);
   EXPECT_EQ(d.Class(0)(1, 1), 0.0f);
-  d.Clear();
+  d.Replace(DirectionalIrradiance()); // emptied: the stale value is no longer read
   EXPECT_EQ(d.Used, 0u);
   EXPECT_EQ(d.Class(0)(0, 1), 0.0f);
 }
