@@ -5,6 +5,7 @@
 #include "vtkPolyDataTriangles.h"
 #include "vtkRadiosityArrays.h"
 
+#include "AdaptiveRayScene.h"
 #include "EmbreeRayCaster.h"
 #include "ParallelFor.h"
 #include "ProgressiveRadiosity.h"
@@ -101,8 +102,8 @@ struct FilterStages
   using Clock = std::chrono::steady_clock;
   Clock::time_point Start = Clock::now();
   Clock::time_point Last = Start;
-  double Input = 0.0, HierarchyDecode = 0.0, HierarchyMeshCheck = 0.0, RayScene = 0.0, Output = 0.0,
-         ElementOutput = 0.0;
+  double Input = 0.0, HierarchyDecode = 0.0, HierarchyMeshCheck = 0.0, RayScene = 0.0, RaySceneRebuild = 0.0,
+         Output = 0.0, ElementOutput = 0.0;
 
   /// Seconds since the last lap (or the start), and starts the next.
   double Lap()
@@ -122,6 +123,7 @@ void AddStatistics(const FilterStages& t, vtkFieldData* fd)
   AddStatistic<vtkDoubleArray>(fd, "HierarchyDecodeSeconds", t.HierarchyDecode);
   AddStatistic<vtkDoubleArray>(fd, "HierarchyMeshCheckSeconds", t.HierarchyMeshCheck);
   AddStatistic<vtkDoubleArray>(fd, "RaySceneSeconds", t.RayScene);
+  AddStatistic<vtkDoubleArray>(fd, "RaySceneRebuildSeconds", t.RaySceneRebuild);
   AddStatistic<vtkDoubleArray>(fd, "OutputSeconds", t.Output);
   AddStatistic<vtkDoubleArray>(fd, "ElementOutputSeconds", t.ElementOutput);
   AddStatistic<vtkDoubleArray>(fd, "FilterSeconds", t.Total());
@@ -450,6 +452,7 @@ public:
   {
     return this->Scene->ClosestHit(origin, direction, ignore, far);
   }
+  double Checkpoint(std::int64_t raysCast) const override { return this->Scene->Checkpoint(raysCast); }
 };
 
 } // namespace
@@ -663,7 +666,7 @@ int vtkVectorRadiositySolve::RequestData(
   // The ray scene needs only the mesh: Embree builds it on the thread pool while this thread
   // decodes and checks the hierarchy, reads the materials and prepares the solver (all of its
   // setup that casts no ray), whose serial parts leave a core to it.
-  std::unique_ptr<const fcr::EmbreeRayCaster> rays;
+  std::unique_ptr<const fcr::AdaptiveRayScene> rays;
   SceneOnceBuilt scene;
   std::string sceneProblem, hierarchyProblem, solverProblem;
   fcr::SurfaceMaterials materials;
@@ -675,7 +678,7 @@ int vtkVectorRadiositySolve::RequestData(
     [&]() {
       try
       {
-        rays = std::make_unique<const fcr::EmbreeRayCaster>(mesh);
+        rays = std::make_unique<const fcr::AdaptiveRayScene>(mesh);
       }
       catch (const std::exception& e)
       {
@@ -750,9 +753,11 @@ int vtkVectorRadiositySolve::RequestData(
       cd->AddArray(vtkRadiosityArrays::ToCellArray(RadiosityBackArrayName(), std::move(solver->RadiosityBack)));
       cd->AddArray(vtkRadiosityArrays::ToCellArray(IrradianceBackArrayName(), std::move(solver->IrradianceBack)));
     }
-    // The ray-casting scene is built here, not by the solver; count it as setup.
+    // The ray-casting scene is built here, not by the solver; count it as setup, with its
+    // rebuild during the solve (outside the solver's phase times).
+    stages.RaySceneRebuild = rays->RebuildSeconds();
     fcr::RadiosityStatistics s = solver->Statistics();
-    s.SetupSeconds += stages.RayScene;
+    s.SetupSeconds += stages.RayScene + stages.RaySceneRebuild;
     if (s.BudgetReached != fcr::Budget::None)
     {
       const char* what = s.BudgetReached == fcr::Budget::Elements

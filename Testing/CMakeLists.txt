@@ -3,6 +3,7 @@ include(GoogleTest)
 
 # Unit tests of the core library (no VTK), one file per core file.
 add_executable(fcrCoreTests
+  Core/TestAdaptiveRayScene.cxx
   Core/TestAnalyticFormFactors.cxx
   Core/TestClusterCostTerms.cxx
   Core/TestClusterMoments.cxx

@@ -1,6 +1,7 @@
 # fcrCore: the algorithms of the paper without VTK types (after TTK's base/vtk split).
 # The VTK filters are thin layers over it; the GoogleTests exercise it directly.
 add_library(fcrCore STATIC
+  AdaptiveRayScene.cxx
   ClusterCostTerms.cxx
   ClusterMoments.cxx
   CornellBoxScene.cxx

@@ -19,7 +19,8 @@ struct EmbreeRayCaster::Scene
   LargeVector<Index> Faces;
 };
 
-EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_unique<Scene>())
+EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh, RaySceneQuality quality)
+  : Impl(std::make_unique<Scene>())
 {
   this->Impl->Device = rtcNewDevice(nullptr);
   if (!this->Impl->Device)
@@ -28,6 +29,8 @@ EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_uniq
       std::to_string(static_cast<int>(rtcGetDeviceError(nullptr))) + ")");
   }
   this->Impl->Handle = rtcNewScene(this->Impl->Device);
+  const RTCBuildQuality build = quality == RaySceneQuality::FastBuild ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM;
+  rtcSetSceneBuildQuality(this->Impl->Handle, build);
   RTCGeometry geometry = rtcNewGeometry(this->Impl->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
     geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.Points.size()));
@@ -56,6 +59,7 @@ EmbreeRayCaster::EmbreeRayCaster(const TriangleMesh& mesh) : Impl(std::make_uniq
       indices[3 * i + corner] = static_cast<unsigned>(mesh.Triangles[faces[i]][corner]);
     }
   }
+  rtcSetGeometryBuildQuality(geometry, build);
   rtcCommitGeometry(geometry);
   rtcAttachGeometry(this->Impl->Handle, geometry);
   rtcReleaseGeometry(geometry);

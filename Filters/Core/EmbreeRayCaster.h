@@ -12,11 +12,20 @@
 namespace fcr
 {
 
+/// How Embree builds the scene's bounding volume hierarchy: Balanced is its default (a binned
+/// SAH build, RTC_BUILD_QUALITY_MEDIUM); FastBuild its Morton-code build (RTC_BUILD_QUALITY_LOW),
+/// built in about 0.6 of the time and traced about 10% slower (AdaptiveRayScene).
+enum class RaySceneQuality
+{
+  Balanced,
+  FastBuild
+};
+
 class EmbreeRayCaster final : public RayCaster
 {
 public:
   /// Builds the scene of `mesh`'s triangles (faces with zero area are left out).
-  explicit EmbreeRayCaster(const TriangleMesh& mesh);
+  explicit EmbreeRayCaster(const TriangleMesh& mesh, RaySceneQuality quality = RaySceneQuality::Balanced);
   ~EmbreeRayCaster() override;
   EmbreeRayCaster(const EmbreeRayCaster&) = delete;
   EmbreeRayCaster& operator=(const EmbreeRayCaster&) = delete;

@@ -314,6 +314,9 @@ std::int64_t RadiositySolver::Refine(const Progress& progress)
   std::vector<Pending>& current = this->CurrentLinks;
   while (!next.empty())
   {
+    // No ray in flight: the caster may rebuild its scene for the rays to come (its time is
+    // taken out of the refinement's; the caller counts it as the ray scene's).
+    this->CheckpointSeconds += this->Rays.Checkpoint(this->Stats.RaysCast);
     current.swap(next);
     next.clear();
     const std::int64_t count = static_cast<std::int64_t>(current.size());
@@ -1462,7 +1465,8 @@ bool RadiositySolver::Solve(const Progress& progress)
     {
       this->Stats.EpsilonReached = epsilon;
     }
-    this->Stats.RefineSeconds += SecondsSince(start);
+    this->Stats.RefineSeconds += SecondsSince(start) - this->CheckpointSeconds;
+    this->CheckpointSeconds = 0.0;
     ++this->Stats.RefinementPasses;
     if (this->Stats.Aborted)
     {

@@ -189,6 +189,9 @@ private:
   /// Refine's generations of new links and their estimates, kept from pass to pass so that
   /// each pass reuses the memory of the last.
   std::vector<Pending> NextLinks, CurrentLinks;
+  /// The seconds the ray caster's checkpoints took in this refinement pass (RayCaster::
+  /// Checkpoint), which RefineSeconds leaves out.
+  double CheckpointSeconds = 0.0;
   /// Refine: per existing element, where its links' flags begin in LinksOver, and per link
   /// whether it is OverThreshold (worked out in parallel before the serial pass in order).
   std::vector<std::int64_t> LinksOverBegin;

@@ -6,6 +6,7 @@
 
 #include "TriangleMesh.h"
 
+#include <cstdint>
 #include <limits>
 
 namespace fcr
@@ -59,6 +60,15 @@ public:
   /// `ignore` (the one the ray starts on; -1 for none). Safe to call from several threads.
   virtual RayHit ClosestHit(const Vector3& origin, const Vector3& direction, Index ignore = -1,
     double far = std::numeric_limits<double>::infinity()) const = 0;
+
+  /// Told by a solver, where no ray is in flight (between generations of new links), how many
+  /// rays it has cast so far: a caster may then rebuild its acceleration structure for the rays
+  /// still to come (AdaptiveRayScene). Returns the seconds that took; nothing by default.
+  virtual double Checkpoint(std::int64_t raysCast) const
+  {
+    (void)raysCast;
+    return 0.0;
+  }
 };
 
 } // namespace fcr

@@ -25,7 +25,7 @@ STATISTICS = [
     "SelfLinks", "RaysCast", "FacePushes", "ClosedLeaves", "SmallestFormFactorSum", "LargestFormFactorSum", "HierarchyNodesTouched", "HierarchyNodesPresent", "SetupSeconds",
     "RefineSeconds", "ClosureSeconds", "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "EmittedPower",
     "AbsorbedPower", "EnergyResidual", "InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds",
-    "RaySceneSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds", "SetupReused",
+    "RaySceneSeconds", "RaySceneRebuildSeconds", "OutputSeconds", "ElementOutputSeconds", "FilterSeconds", "SetupReused",
     "HierarchyAsWritten",
 ]
 
@@ -122,7 +122,11 @@ class SolverPipeline(unittest.TestCase):
         stages = ["InputSeconds", "HierarchyDecodeSeconds", "HierarchyMeshCheckSeconds", "SetupSeconds", "RefineSeconds",
                   "GatherSeconds", "PushPullSeconds", "PostProcessSeconds", "OutputSeconds", "ElementOutputSeconds"]
         self.assertTrue(all(statistic(self.out, name) >= 0.0 for name in stages))
-        self.assertLessEqual(statistic(self.out, "RaySceneSeconds"), statistic(self.out, "SetupSeconds"))
+        self.assertLessEqual(statistic(self.out, "RaySceneSeconds") + statistic(self.out, "RaySceneRebuildSeconds"),
+                             statistic(self.out, "SetupSeconds"))
+        # The fast scene is rebuilt with Embree's default build once the rays reach four per face.
+        rebuilt = statistic(self.out, "RaysCast") >= 4 * self.sphere.GetNumberOfCells()
+        self.assertEqual(statistic(self.out, "RaySceneRebuildSeconds") > 0.0, rebuilt)
         # The closures are part of the refinement passes, and they ran (FormFactorClosure is on).
         self.assertGreater(statistic(self.out, "ClosureSeconds"), 0.0)
         self.assertLessEqual(statistic(self.out, "ClosureSeconds"), statistic(self.out, "RefineSeconds"))
