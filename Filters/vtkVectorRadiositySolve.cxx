@@ -521,6 +521,7 @@ vtkVectorRadiositySolve::vtkVectorRadiositySolve()
   this->TimeLimit = defaults.TimeLimitSeconds;
   this->CacheSetup = true;
   this->GenerateElementOutput = true;
+  this->FastRayScene = false;
   this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Reflectance");
   this->SetInputArrayToProcess(1, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, "Emission");
 }
@@ -666,7 +667,8 @@ int vtkVectorRadiositySolve::RequestData(
   // The ray scene needs only the mesh: Embree builds it on the thread pool while this thread
   // decodes and checks the hierarchy, reads the materials and prepares the solver (all of its
   // setup that casts no ray), whose serial parts leave a core to it.
-  std::unique_ptr<const fcr::AdaptiveRayScene> rays;
+  std::unique_ptr<const fcr::RayCaster> rays;
+  const fcr::AdaptiveRayScene* adaptive = nullptr; // rays, with FastRayScene
   SceneOnceBuilt scene;
   std::string sceneProblem, hierarchyProblem, solverProblem;
   fcr::SurfaceMaterials materials;
@@ -678,7 +680,16 @@ int vtkVectorRadiositySolve::RequestData(
     [&]() {
       try
       {
-        rays = std::make_unique<const fcr::AdaptiveRayScene>(mesh);
+        if (this->FastRayScene)
+        {
+          auto fast = std::make_unique<const fcr::AdaptiveRayScene>(mesh);
+          adaptive = fast.get();
+          rays = std::move(fast);
+        }
+        else
+        {
+          rays = std::make_unique<const fcr::EmbreeRayCaster>(mesh);
+        }
       }
       catch (const std::exception& e)
       {
@@ -755,7 +766,7 @@ int vtkVectorRadiositySolve::RequestData(
     }
     // The ray-casting scene is built here, not by the solver; count it as setup, with its
     // rebuild during the solve (outside the solver's phase times).
-    stages.RaySceneRebuild = rays->RebuildSeconds();
+    stages.RaySceneRebuild = adaptive ? adaptive->RebuildSeconds() : 0.0;
     fcr::RadiosityStatistics s = solver->Statistics();
     s.SetupSeconds += stages.RayScene + stages.RaySceneRebuild;
     if (s.BudgetReached != fcr::Budget::None)
@@ -876,4 +887,5 @@ void vtkVectorRadiositySolve::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TimeLimit: " << this->TimeLimit << "\n";
   os << indent << "CacheSetup: " << (this->CacheSetup ? "On" : "Off") << "\n";
   os << indent << "GenerateElementOutput: " << (this->GenerateElementOutput ? "On" : "Off") << "\n";
+  os << indent << "FastRayScene: " << (this->FastRayScene ? "On" : "Off") << "\n";
 }

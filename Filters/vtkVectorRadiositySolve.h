@@ -314,6 +314,21 @@ public:
   vtkBooleanMacro(GenerateElementOutput, bool);
   ///@}
 
+  ///@{
+  /**
+   * FaceCluster and VolumeCluster: build the ray scene with Embree's fast Morton build (about
+   * 0.6 of the build time, rays about 10% slower), rebuilt with Embree's default build once the
+   * solve has cast four rays per face (fcr::AdaptiveRayScene). Faster for coarse solves of large
+   * meshes, where the build is most of the ray work (the bunny box, 96,664 faces, at Epsilon
+   * 7e-3: 41.1 -> 32.2 ms); slower for the museum at 1e-4 (1M faces: the solve 1.068x, the
+   * filter 1.023x; 100k: the filter 1.047x), which is why it is off by default. The result is
+   * the same but for rays grazing an edge (Documentation/solver.md, "The ray scene"). Default off.
+   */
+  vtkSetMacro(FastRayScene, bool);
+  vtkGetMacro(FastRayScene, bool);
+  vtkBooleanMacro(FastRayScene, bool);
+  ///@}
+
   /**
    * Names of the arrays this filter adds.
    */
@@ -373,6 +388,7 @@ protected:
   double TimeLimit;
   bool CacheSetup;
   bool GenerateElementOutput;
+  bool FastRayScene;
 
 private:
   /// The geometry a solve prepares from its input (CacheSetup).

@@ -326,6 +326,16 @@
           is the same either way.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="FastRayScene" command="SetFastRayScene" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          FaceCluster and VolumeCluster: build the ray scene with Embree's fast build (about 0.6 of the build time,
+          rays about 10% slower), rebuilt with the default build once the solve has cast four rays per face. Faster
+          for coarse solves of large meshes (the bunny box, 96,664 faces, at Epsilon 7e-3: 41 -> 32 ms); slower for
+          fine ones (the museum at Epsilon 1e-4: 2% to 5% longer at 100k and 1M triangles). The result is the same
+          but for rays grazing an edge.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumElements" command="SetMaximumElements" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
@@ -383,6 +393,7 @@
         <Property name="Seed"/>
         <Property name="CacheSetup"/>
         <Property name="GenerateElementOutput"/>
+        <Property name="FastRayScene"/>
       </PropertyGroup>
       <Hints>
         <ShowInMenu category="Radiosity"/>

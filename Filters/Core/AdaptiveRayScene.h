@@ -10,7 +10,9 @@
 /// once the solve has cast four rays per face (where the slower tracing has cost about what a
 /// rebuild costs: at most twice the better choice, the ski-rental rule) it is rebuilt with the
 /// default build for the rest. The bunny box (96,664 faces) at Epsilon 7e-3 casts 55k rays and
-/// is never rebuilt: the filter 41.1 ms -> 32.2 ms (Documentation/solver.md, "The ray scene").
+/// is never rebuilt: the filter 41.1 ms -> 32.2 ms. The museum at 1M faces casts 3.1 per face,
+/// all slower: its solve 1.068x. So vtkVectorRadiositySolve uses it only with FastRayScene on
+/// (Documentation/solver.md, "The ray scene").
 
 #include "EmbreeRayCaster.h"
 

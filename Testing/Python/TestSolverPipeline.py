@@ -107,6 +107,25 @@ class SolverPipeline(unittest.TestCase):
         self.assertAlmostEqual(statistic(self.out, "EmittedPower") / (EMISSION * self.areas.sum()), 1.0, places=9)
         self.assertIsNone(self.out.GetCellData().GetArray("RadiosityBack"))
 
+    def test_fast_ray_scene_gives_the_same_radiosity(self):
+        # The sphere's solve casts over four rays per face: its fast scene is rebuilt once.
+        faces = self.sphere.GetNumberOfCells()
+        self.assertGreater(statistic(self.out, "RaysCast"), 4 * faces)
+        for method in (0, 1):  # FaceCluster, VolumeCluster
+            default, _ = solve(self.sphere_copy(), Method=method)
+            fast, messages = solve(self.sphere_copy(), Method=method, FastRayScene=True)
+            self.assertEqual(messages.errors, [])
+            self.assertGreater(statistic(fast.GetOutput(), "RaySceneRebuildSeconds"), 0.0)
+            self.assertEqual(statistic(fast.GetOutput(), "RaysCast"), statistic(default.GetOutput(), "RaysCast"))
+            a, b = cell_array(default, "Radiosity"), cell_array(fast, "Radiosity")
+            self.assertLess(np.abs(a - b).max() / np.abs(a).max(), 1e-6, method)
+        # A coarse solve stays on the fast scene.
+        coarse, _ = solve(self.sphere_copy(), Epsilon=0.05, FastRayScene=True)
+        self.assertLess(statistic(coarse.GetOutput(), "RaysCast"), 4 * faces)
+        self.assertEqual(statistic(coarse.GetOutput(), "RaySceneRebuildSeconds"), 0.0)
+        plain, _ = solve(self.sphere_copy(), Epsilon=0.05)
+        self.assertLess(np.abs(cell_array(coarse, "Radiosity") - cell_array(plain, "Radiosity")).max(), 1e-6 * EXACT)
+
     def test_statistics_are_field_arrays(self):
         names = [self.out.GetFieldData().GetArrayName(i) for i in range(self.out.GetFieldData().GetNumberOfArrays())]
         solve_names = sorted(n for n in names if n.startswith("RadiositySolve"))
@@ -124,9 +143,7 @@ class SolverPipeline(unittest.TestCase):
         self.assertTrue(all(statistic(self.out, name) >= 0.0 for name in stages))
         self.assertLessEqual(statistic(self.out, "RaySceneSeconds") + statistic(self.out, "RaySceneRebuildSeconds"),
                              statistic(self.out, "SetupSeconds"))
-        # The fast scene is rebuilt with Embree's default build once the rays reach four per face.
-        rebuilt = statistic(self.out, "RaysCast") >= 4 * self.sphere.GetNumberOfCells()
-        self.assertEqual(statistic(self.out, "RaySceneRebuildSeconds") > 0.0, rebuilt)
+        self.assertEqual(statistic(self.out, "RaySceneRebuildSeconds"), 0.0, "FastRayScene is off by default")
         # The closures are part of the refinement passes, and they ran (FormFactorClosure is on).
         self.assertGreater(statistic(self.out, "ClosureSeconds"), 0.0)
         self.assertLessEqual(statistic(self.out, "ClosureSeconds"), statistic(self.out, "RefineSeconds"))
