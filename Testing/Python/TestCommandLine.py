@@ -34,7 +34,7 @@ class CommandLine(unittest.TestCase):
         for option in ("--elements", "--reflectance", "--emission", "--epsilon", "--samples", "--two-sided",
                        "--transfer", "--threads", "--seed", "--max-iterations", "--clusters", "--png",
                        "--elements-png", "--camera", "--exposure", "--points", "--feature-angle", "--ply", "--glb",
-                       "--default-reflectance"):
+                       "--default-reflectance", "--fast-ray-scene"):
             self.assertIn(option, result.stdout)
 
     def test_hierarchy_writes_a_vtp_and_reports_progress(self):
@@ -121,6 +121,12 @@ class SolveCommand(unittest.TestCase):
             self.assertEqual(result.returncode, 0, result.stderr)
             self.assertEqual(result.stderr, "")
             self.assertIsNotNone(meshes.read_vtp(again).GetCellData().GetArray("RadiosityBack"))
+            fast = os.path.join(tmp, "fast.vtp")
+            result = fcr("solve", output, "-o", fast, "-q", "--fast-ray-scene", "--epsilon", "0.05")
+            self.assertEqual(result.returncode, 0, result.stderr)
+            fields = meshes.read_vtp(fast).GetFieldData()
+            self.assertLess(fields.GetArray("RadiositySolveRaysCast").GetValue(0), 4 * 1520)
+            self.assertEqual(fields.GetArray("RadiositySolveRaySceneRebuildSeconds").GetValue(0), 0.0)
 
     def test_other_array_names(self):
         with tempfile.TemporaryDirectory() as tmp:

@@ -157,6 +157,7 @@ def _solve(args):
     solver.SetMaximumLinks(args.max_links)
     solver.SetTimeLimit(args.time_limit)
     solver.SetSteppedRefinement(args.stepped_refinement)
+    solver.SetFastRayScene(args.fast_ray_scene)
     progressive = args.method == "progressive"
     if args.method == "volumecluster":
         solver.SetMethodToVolumeCluster()
@@ -414,6 +415,10 @@ def build_parser():
                        help="refine in passes of falling Epsilon (from 1e-2, 4x per pass), each followed by a gather: "
                             "more accurate on the bunny box at about the same time, less on some analytic scenes "
                             "(Documentation/methods.md)")
+    solve.add_argument("--fast-ray-scene", action="store_true",
+                       help="build the ray scene with Embree's fast build, rebuilt with its default build once the "
+                            "solve has cast four rays per face: faster for coarse solves of large meshes, slower "
+                            "for fine ones (FastRayScene; Documentation/solver.md)")
     _add_hierarchy_options(solve, hierarchy_defaults)
     solve.set_defaults(run=_solve)
 
