@@ -321,7 +321,7 @@ public:
    * solve has cast four rays per face (fcr::AdaptiveRayScene). Faster for coarse solves of large
    * meshes, where the build is most of the ray work (the bunny box, 96,664 faces, at Epsilon
    * 7e-3: 41.1 -> 32.2 ms); slower for the museum at 1e-4 (1M faces: the solve 1.068x, the
-   * filter 1.023x; 100k: the filter 1.047x), which is why it is off by default. The result is
+   * filter 1.023x; 100k: the filter 1.052x), which is why it is off by default. The result is
    * the same but for rays grazing an edge (Documentation/solver.md, "The ray scene"). Default off.
    */
   vtkSetMacro(FastRayScene, bool);
